@@ -1,0 +1,58 @@
+# knowbot: every target sets up what is missing first (Debian packages, .venv, the build), idempotently.
+SHELL := /bin/bash
+.DEFAULT_GOAL := help
+
+APT_PACKAGES := build-essential cmake libpcl-dev libompl-dev libopencv-dev libeigen3-dev \
+                swi-prolog-nox graphviz espeak-ng sox python3-venv python3-dev
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+BUILD  := build/py
+SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+SOURCES := $(shell find cpp bindings -type f 2>/dev/null) CMakeLists.txt pyproject.toml
+DEMO_MAP ?= ../shared/data/maps/thesis/dis-B1-2011-09-27.yaml
+DEMO_OUT ?= out/demo
+
+.PHONY: help deps venv build demo test bench clean
+
+help:
+	@echo "make demo   set up what is missing, then run the demonstration"
+	@echo "make test   set up what is missing, then run ctest and pytest"
+	@echo "make bench  set up what is missing, then run the benchmarks (JSON in bench/results/)"
+
+# Debian packages: apt-get runs only when one is missing.
+deps:
+	@missing=$$(for p in $(APT_PACKAGES); do dpkg-query -W -f='$${Status}\n' $$p 2>/dev/null | grep -q "install ok installed" || echo $$p; done); \
+	if [ -n "$$missing" ]; then \
+	  echo "installing Debian packages:" $$missing; \
+	  $(SUDO) apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $(SUDO) apt-get install -y --no-install-recommends $$missing; \
+	fi
+
+$(PY):
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install -q --upgrade pip
+	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pytest
+
+venv: deps $(PY)
+
+# The build: an editable install (Python files come from the tree; the extension from build/py).
+$(VENV)/.built: $(SOURCES) | $(PY)
+	$(PY) -m pip install -q --no-build-isolation -e .
+	@touch $@
+
+build: venv $(VENV)/.built
+
+demo: build
+	$(VENV)/bin/knowbot map build $(DEMO_MAP) --out $(DEMO_OUT)
+	@echo "demo outputs in $(DEMO_OUT)/ (semantic_map.png is the picture)"
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error
+	$(PY) -m pytest -q tests/python
+
+bench: build
+	$(PY) bench/bench_map_build.py --out bench/results/map_build.json
+
+clean:
+	rm -rf build out $(VENV)

@@ -1,0 +1,12 @@
+// knowbot._core: the C++ core, one submodule per cpp/ module (bindings only, no logic).
+#include <pybind11/pybind11.h>
+
+namespace py = pybind11;
+
+void bind_gridmap(py::module_& m);
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "knowbot's C++ core (private: use the knowbot package)";
+  auto gridmap = m.def_submodule("gridmap", "Semantic Grid Map and Topological Graph (cpp/gridmap)");
+  bind_gridmap(gridmap);
+}

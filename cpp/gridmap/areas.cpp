@@ -1,0 +1,297 @@
+#include "gridmap/areas.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+namespace knowbot {
+namespace gridmap {
+
+namespace {
+
+constexpr int kQuant = 4;  // distance quantisation: levels per pixel
+
+struct Flood {
+  int W, H;
+  const std::vector<int>& q;          // quantised distance per pixel
+  const std::vector<uint8_t>& allow;  // pixels the flood may enter
+  std::vector<int32_t>& label;
+
+  /** Widest-path flood from seeds (already labelled) over allowed, unlabelled pixels, 4-connected. */
+  void run(const std::vector<int>& seeds, int qmax) {
+    std::vector<std::vector<int>> buckets(static_cast<size_t>(qmax) + 2);
+    for (int s : seeds) buckets[qmax + 1].push_back(s);
+    for (int cur = qmax + 1; cur >= 0; --cur) {
+      std::vector<int>& b = buckets[cur];
+      for (size_t k = 0; k < b.size(); ++k) {
+        const int p = b[k];
+        const int c = p % W, r = p / W;
+        const int nb[4] = {c > 0 ? p - 1 : -1, c + 1 < W ? p + 1 : -1, r > 0 ? p - W : -1, r + 1 < H ? p + W : -1};
+        for (int n : nb) {
+          if (n < 0 || !allow[n] || label[n] != 0) continue;
+          label[n] = label[p];
+          buckets[std::min(cur, q[n])].push_back(n);
+        }
+      }
+      std::vector<int>().swap(b);
+    }
+  }
+};
+
+int findRoot(std::vector<int>& parent, int x) {
+  while (parent[x] != x) {
+    parent[x] = parent[parent[x]];
+    x = parent[x];
+  }
+  return x;
+}
+
+/** Automatic markers on the allowed pixels: the peaks of the maxima that survive as rooms. */
+std::vector<int> persistentPeaks(int W, int H, const std::vector<int>& q, const std::vector<uint8_t>& allow,
+                                 int qmax, const AreaParams& p) {
+  const size_t N = q.size();
+  std::vector<int> count(static_cast<size_t>(qmax) + 2, 0);
+  for (size_t i = 0; i < N; ++i)
+    if (allow[i]) ++count[q[i]];
+  std::vector<int> start(count.size(), 0);  // descending order of q
+  for (int v = qmax - 1; v >= 0; --v) start[v] = start[v + 1] + count[v + 1];
+  std::vector<int> order(std::accumulate(count.begin(), count.end(), 0));
+  for (size_t i = 0; i < N; ++i)
+    if (allow[i]) order[start[q[i]]++] = static_cast<int>(i);
+
+  std::vector<int> parent(N, -1), peak(N, -1);
+  const double ratio = p.door_ratio, pers = p.min_persistence * kQuant;
+  auto separated = [&](int ha, int hb, int s) {
+    const double h = std::min(ha, hb);
+    return s <= ratio * h && (h - s) >= pers;
+  };
+  for (int pix : order) {
+    const int c = pix % W, r = pix / W;
+    const int nb[4] = {c > 0 ? pix - 1 : -1, c + 1 < W ? pix + 1 : -1, r > 0 ? pix - W : -1, r + 1 < H ? pix + W : -1};
+    int roots[4], nr = 0;
+    for (int n : nb) {
+      if (n < 0 || parent[n] < 0) continue;
+      const int rt = findRoot(parent, n);
+      bool seen = false;
+      for (int k = 0; k < nr; ++k) seen |= roots[k] == rt;
+      if (!seen) roots[nr++] = rt;
+    }
+    if (nr == 0) {
+      parent[pix] = pix;
+      peak[pix] = pix;
+      continue;
+    }
+    std::sort(roots, roots + nr, [&](int a, int b) { return q[peak[a]] != q[peak[b]] ? q[peak[a]] > q[peak[b]] : a < b; });
+    const int main = roots[0];
+    parent[pix] = main;
+    for (int k = 1; k < nr; ++k)
+      if (!separated(q[peak[main]], q[peak[roots[k]]], q[pix])) parent[roots[k]] = main;
+  }
+  std::vector<int> peaks;
+  for (size_t i = 0; i < N; ++i)
+    if (parent[i] == static_cast<int>(i)) peaks.push_back(peak[i]);
+  return peaks;
+}
+
+}  // namespace
+
+AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& tags, const std::vector<DoorSpec>& doors,
+                        bool automatic, const AreaParams& p) {
+  if (!(p.door_ratio > 0 && p.door_ratio <= 1)) throw GridMapError("areas: door_ratio must be in (0, 1]");
+  if (!(p.min_persistence >= 0)) throw GridMapError("areas: min_persistence must be >= 0");
+  if (!(p.min_area >= 0) || !(p.speck_area >= 0)) throw GridMapError("areas: min_area and speck_area must be >= 0");
+  if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
+  const int W = grid.frame.width, H = grid.frame.height;
+  const size_t N = static_cast<size_t>(W) * H;
+  AreaResult res;
+
+  // Door barriers.
+  cv::Mat barrier(H, W, CV_8UC1, cv::Scalar(0));
+  for (size_t k = 0; k < doors.size(); ++k) {
+    const DoorSpec& d = doors[k];
+    if (!(d.width > 0)) throw GridMapError("door " + std::to_string(k) + ": width must be > 0");
+    const double a = d.theta - grid.frame.origin_theta;
+    const double ac = std::sin(a), ar = std::cos(a);  // across the opening: perpendicular to the passage (pixel frame)
+    const double h = d.width / 2 + p.door_extension;
+    // cv::line takes integer pixel indices; our pixel centres are at +0.5.
+    cv::Point p0(static_cast<int>(std::floor(d.col - ac * h)), static_cast<int>(std::floor(d.row - ar * h)));
+    cv::Point p1(static_cast<int>(std::floor(d.col + ac * h)), static_cast<int>(std::floor(d.row + ar * h)));
+    cv::line(barrier, p0, p1, cv::Scalar(1), static_cast<int>(std::lround(p.door_thickness)), cv::LINE_8);
+  }
+  res.barrier.assign(barrier.data, barrier.data + N);
+
+  std::vector<uint8_t> allow(N, 0);
+  for (size_t i = 0; i < N; ++i) allow[i] = grid.data[i] == static_cast<uint8_t>(CellState::Free) && !res.barrier[i];
+
+  // Distance transform; small obstacle specks (not door barriers) do not shape it.
+  cv::Mat dtin(H, W, CV_8UC1);
+  for (size_t i = 0; i < N; ++i) dtin.data[i] = allow[i] ? 255 : 0;
+  if (p.speck_area > 0) {
+    cv::Mat obst(H, W, CV_8UC1);
+    for (size_t i = 0; i < N; ++i) obst.data[i] = (!allow[i] && !res.barrier[i]) ? 255 : 0;
+    cv::Mat lab, stats, cent;
+    const int n = cv::connectedComponentsWithStats(obst, lab, stats, cent, 8, CV_32S);
+    std::vector<uint8_t> speck(n, 0);
+    for (int k = 1; k < n; ++k) {
+      const int x = stats.at<int>(k, cv::CC_STAT_LEFT), y = stats.at<int>(k, cv::CC_STAT_TOP);
+      const int w = stats.at<int>(k, cv::CC_STAT_WIDTH), hh = stats.at<int>(k, cv::CC_STAT_HEIGHT);
+      const bool border = x == 0 || y == 0 || x + w == W || y + hh == H;
+      speck[k] = !border && stats.at<int>(k, cv::CC_STAT_AREA) < p.speck_area;
+    }
+    const int* L = lab.ptr<int>(0);
+    for (size_t i = 0; i < N; ++i)
+      if (speck[L[i]]) dtin.data[i] = 255;
+  }
+  cv::Mat dist;
+  cv::distanceTransform(dtin, dist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  res.distance.assign(dist.ptr<float>(0), dist.ptr<float>(0) + N);
+  std::vector<int> q(N, 0);
+  int qmax = 0;
+  for (size_t i = 0; i < N; ++i)
+    if (allow[i]) {
+      q[i] = static_cast<int>(res.distance[i] * kQuant);
+      qmax = std::max(qmax, q[i]);
+    }
+
+  res.labels.assign(N, 0);
+  Flood flood{W, H, q, allow, res.labels};
+  std::vector<int> tag_of_label(1, -1);  // label -> tag index
+
+  if (!automatic && !tags.empty()) {
+    std::vector<int> seeds;
+    for (size_t k = 0; k < tags.size(); ++k) {
+      const int c = static_cast<int>(std::floor(tags[k].col)), r = static_cast<int>(std::floor(tags[k].row));
+      if (c < 0 || r < 0 || c >= W || r >= H) throw GridMapError("room tag " + std::to_string(k) + " is outside the map");
+      int pix = r * W + c;
+      if (!allow[pix]) throw GridMapError("room tag " + std::to_string(k) + " is not in free space (inside a wall, unknown space or on a door)");
+      // Uphill to the nearest maximum of the distance, so the marker sits in the room's open part.
+      for (int steps = 0; steps < W + H; ++steps) {
+        const int pc = pix % W, pr = pix / W;
+        int best = pix;
+        for (int dr = -1; dr <= 1; ++dr)
+          for (int dc = -1; dc <= 1; ++dc) {
+            const int nc = pc + dc, nr = pr + dr;
+            if (nc < 0 || nr < 0 || nc >= W || nr >= H) continue;
+            const int n = nr * W + nc;
+            if (allow[n] && res.distance[n] > res.distance[best]) best = n;
+          }
+        if (best == pix) break;
+        if (res.labels[best] != 0) break;  // another tag's marker: stay here
+        pix = best;
+      }
+      if (res.labels[pix] != 0) pix = r * W + c;  // two tags on one spot: keep the tag's own pixel
+      if (res.labels[pix] != 0) continue;         // the very same pixel: the earlier tag names the area
+      res.labels[pix] = static_cast<int32_t>(tag_of_label.size());
+      tag_of_label.push_back(static_cast<int>(k));
+      seeds.push_back(pix);
+    }
+    flood.run(seeds, qmax);
+  }
+  // Automatic markers on whatever the tags did not reach (everything in automatic mode).
+  {
+    std::vector<uint8_t> rest(N, 0);
+    bool any = false;
+    for (size_t i = 0; i < N; ++i) {
+      rest[i] = allow[i] && res.labels[i] == 0;
+      any |= rest[i] != 0;
+    }
+    if (any) {
+      std::vector<int> seeds = persistentPeaks(W, H, q, rest, qmax, p);
+      for (int s : seeds) {
+        res.labels[s] = static_cast<int32_t>(tag_of_label.size());
+        tag_of_label.push_back(-1);
+      }
+      Flood f2{W, H, q, rest, res.labels};
+      f2.run(seeds, qmax);
+    }
+  }
+
+  // Merge small segments into the neighbour with the longest shared border (tagged areas always stay).
+  const int L = static_cast<int>(tag_of_label.size());
+  std::vector<long long> size(L, 0);
+  for (size_t i = 0; i < N; ++i) size[res.labels[i]]++;
+  std::vector<std::map<int, long long>> border(L);
+  for (int r = 0; r < H; ++r)
+    for (int c = 0; c < W; ++c) {
+      const int a = res.labels[static_cast<size_t>(r) * W + c];
+      if (!a) continue;
+      if (c + 1 < W) {
+        const int b = res.labels[static_cast<size_t>(r) * W + c + 1];
+        if (b && b != a) { border[a][b]++; border[b][a]++; }
+      }
+      if (r + 1 < H) {
+        const int b = res.labels[static_cast<size_t>(r + 1) * W + c];
+        if (b && b != a) { border[a][b]++; border[b][a]++; }
+      }
+    }
+  std::vector<int> target(L);
+  std::iota(target.begin(), target.end(), 0);
+  auto resolve = [&](int x) {
+    while (target[x] != x) x = target[x];
+    return x;
+  };
+  while (true) {
+    int small = -1;
+    for (int a = 1; a < L; ++a)
+      if (target[a] == a && tag_of_label[a] < 0 && size[a] < p.min_area && size[a] > 0 && (small < 0 || size[a] < size[small]))
+        small = a;
+    if (small < 0) break;
+    int best = -1;
+    long long best_len = 0;
+    for (const auto& kv : border[small])
+      if (kv.second > best_len || (kv.second == best_len && kv.first < best)) { best = kv.first; best_len = kv.second; }
+    if (best < 0) {  // isolated speck of free space
+      target[small] = 0;
+      res.unassigned_free += size[small];
+      size[small] = 0;
+      continue;
+    }
+    target[small] = best;
+    size[best] += size[small];
+    size[small] = 0;
+    for (const auto& kv : border[small]) {
+      if (kv.first == best) continue;
+      border[best][kv.first] += kv.second;
+      border[kv.first][best] += kv.second;
+      border[kv.first].erase(small);
+    }
+    border[best].erase(small);
+    border[small].clear();
+  }
+  // Compact ids: tagged areas first in tag order, then automatic ones in order of discovery.
+  std::vector<int> newid(L, 0);
+  std::vector<int> finals;
+  for (int a = 1; a < L; ++a)
+    if (target[a] == a && size[a] > 0) finals.push_back(a);
+  std::stable_sort(finals.begin(), finals.end(), [&](int a, int b) {
+    const int ta = tag_of_label[a] < 0 ? 1 << 30 : tag_of_label[a], tb = tag_of_label[b] < 0 ? 1 << 30 : tag_of_label[b];
+    return ta < tb;
+  });
+  for (size_t k = 0; k < finals.size(); ++k) newid[finals[k]] = static_cast<int>(k) + 1;
+  res.areas.resize(finals.size());
+  for (size_t k = 0; k < finals.size(); ++k) {
+    res.areas[k].id = static_cast<int>(k) + 1;
+    res.areas[k].tag = tag_of_label[finals[k]];
+    res.areas[k].peak_distance = -1;
+  }
+  for (size_t i = 0; i < N; ++i) {
+    int a = res.labels[i];
+    if (!a) continue;
+    a = newid[resolve(a)];
+    res.labels[i] = a;
+    if (!a) continue;
+    AreaInfo& info = res.areas[a - 1];
+    ++info.pixels;
+    if (res.distance[i] > info.peak_distance) {
+      info.peak_distance = res.distance[i];
+      info.peak_col = static_cast<double>(i % W) + 0.5;
+      info.peak_row = static_cast<double>(i / W) + 0.5;
+    }
+  }
+  return res;
+}
+
+}  // namespace gridmap
+}  // namespace knowbot

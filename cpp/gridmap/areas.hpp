@@ -1,0 +1,56 @@
+#pragma once
+/** \file areas.hpp
+ *  \brief Area (room) segmentation of free space by a watershed on the distance transform (thesis §3.3.2).
+ *
+ *  Free space is flooded from markers along widest paths of the distance transform (a watershed of
+ *  -distance: every pixel joins the marker it reaches through the widest bottleneck), so borders fall on
+ *  the narrowest passages: doors. Doors given by the user are barriers.
+ *  - With room tags, each tag is a marker (moved uphill to the nearest maximum of the distance).
+ *  - Automatic mode finds its own markers: maxima of the distance transform that are separated from a
+ *    higher maximum by a saddle at most door_ratio times their height (a door between two rooms) are
+ *    rooms of their own; the others are bumps of one room (union-find over pixels in decreasing distance,
+ *    i.e. the persistence of the maxima).
+ *  Segments smaller than min_area join the neighbour they share the longest border with.
+ */
+#include <cstdint>
+#include <vector>
+
+#include "gridmap/types.hpp"
+
+namespace knowbot {
+namespace gridmap {
+
+/** \brief Parameters of the segmentation (lengths in pixels). */
+struct AreaParams {
+  double door_ratio = 0.7;       ///< automatic: saddle / lower peak at or below which two maxima are two rooms, (0, 1]
+  double min_persistence = 3.0;  ///< automatic: ... and the lower peak rises at least this above the saddle (px), >= 0
+  double min_area = 400.0;       ///< smaller segments join a neighbour; isolated ones are dropped (px^2), >= 0
+  double speck_area = 16.0;      ///< obstacle blobs smaller than this do not shape the distance transform (px^2), >= 0
+  double door_thickness = 2.0;   ///< thickness of the barrier drawn across a door (px), >= 1
+  double door_extension = 3.0;   ///< the barrier extends this much beyond each side of the opening (px), >= 0
+};
+
+/** \brief One area. */
+struct AreaInfo {
+  int id = 0;                 ///< 1..N, the value in the label image
+  int tag = -1;               ///< index of the room tag that seeded it (-1: found automatically)
+  int pixels = 0;
+  double peak_col = 0, peak_row = 0;  ///< the area's most open point (maximum of the distance transform)
+  double peak_distance = 0;           ///< distance to the nearest obstacle there (px)
+};
+
+/** \brief The segmentation. */
+struct AreaResult {
+  std::vector<int32_t> labels;  ///< per pixel: area id, 0 = not free (or an isolated free speck)
+  std::vector<float> distance;  ///< per pixel: distance transform of free space (px)
+  std::vector<uint8_t> barrier; ///< per pixel: 1 where a door barrier was drawn
+  std::vector<AreaInfo> areas;
+  long long unassigned_free = 0;  ///< free pixels left out (isolated specks smaller than min_area)
+};
+
+/** \brief Segments free space. \throws GridMapError on invalid parameters or a tag outside free space. */
+AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& tags,
+                        const std::vector<DoorSpec>& doors, bool automatic, const AreaParams& params);
+
+}  // namespace gridmap
+}  // namespace knowbot

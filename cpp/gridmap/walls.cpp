@@ -1,0 +1,215 @@
+#include "gridmap/walls.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace knowbot {
+namespace gridmap {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+
+double wrap(double a, double period) {
+  a = std::fmod(a, period);
+  return a < 0 ? a + period : a;
+}
+
+cv::Mat pooledMask(const OccupancyGrid& g, int s) {
+  const int w = (g.frame.width + s - 1) / s, h = (g.frame.height + s - 1) / s;
+  cv::Mat m(h, w, CV_8UC1, cv::Scalar(0));
+  for (int r = 0; r < g.frame.height; ++r)
+    for (int c = 0; c < g.frame.width; ++c)
+      if (g.at(c, r) == CellState::Occupied) m.at<uint8_t>(r / s, c / s) = 255;
+  return m;
+}
+
+struct HoughLine {
+  double rho, theta, votes;  // rho in full-resolution pixels, votes in full-resolution pixels
+  int scale;
+};
+}  // namespace
+
+void gridFrame(double theta, double col, double row, double& u, double& v) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  u = col * c + row * s;
+  v = -col * s + row * c;
+}
+
+WallResult detectWalls(const OccupancyGrid& grid, const WallParams& p) {
+  if (p.scales.empty()) throw GridMapError("walls: scales must not be empty");
+  for (int s : p.scales)
+    if (s < 1 || s > 16) throw GridMapError("walls: every scale must be in [1, 16]");
+  if (!(p.theta_step_deg > 0 && p.theta_step_deg <= 5)) throw GridMapError("walls: theta_step_deg must be in (0, 5]");
+  if (!(p.min_wall_length > 0)) throw GridMapError("walls: min_wall_length must be > 0");
+  if (!(p.direction_tolerance_deg > 0 && p.direction_tolerance_deg <= 20))
+    throw GridMapError("walls: direction_tolerance_deg must be in (0, 20]");
+  if (!(p.min_line_spacing >= 2)) throw GridMapError("walls: min_line_spacing must be >= 2 pixels");
+
+  long long occupied = 0;
+  for (uint8_t v : grid.data) occupied += v == static_cast<uint8_t>(CellState::Occupied);
+  if (occupied == 0) throw GridMapError("the map has no occupied pixels, so no walls to build cells on");
+
+  const double step = p.theta_step_deg * kPi / 180.0;
+  std::vector<HoughLine> all;
+  for (int s : p.scales) {
+    cv::Mat mask = pooledMask(grid, s);
+    std::vector<cv::Vec3f> lines;
+    const int threshold = std::max(3, static_cast<int>(std::lround(p.min_wall_length / s)));
+    cv::HoughLines(mask, lines, 1.0, step, threshold);
+    if (static_cast<int>(lines.size()) > p.max_lines_per_scale) {
+      std::partial_sort(lines.begin(), lines.begin() + p.max_lines_per_scale, lines.end(),
+                        [](const cv::Vec3f& a, const cv::Vec3f& b) { return a[2] > b[2]; });
+      lines.resize(p.max_lines_per_scale);
+    }
+    for (const auto& l : lines) {
+      // Pooled pixel index c covers full-resolution pixels [c*s, c*s + s), whose centre is at c*s + s/2 in
+      // this module's convention (pixel k has its centre at k + 0.5).
+      const double rho = l[0] * s + 0.5 * s * (std::cos(l[1]) + std::sin(l[1]));
+      all.push_back({rho, static_cast<double>(l[1]), static_cast<double>(l[2]) * s, s});
+    }
+  }
+  if (all.empty())
+    throw GridMapError("no wall found: no straight run of occupied pixels of at least min_wall_length");
+
+  // Dominant direction modulo pi/2, from a vote-weighted angle histogram smoothed over the tolerance.
+  const int nbins = std::max(8, static_cast<int>(std::lround((kPi / 2) / step)));
+  std::vector<double> hist(nbins, 0.0);
+  for (const auto& l : all) hist[static_cast<int>(wrap(l.theta, kPi / 2) / (kPi / 2) * nbins) % nbins] += l.votes;
+  const int half = std::max(1, static_cast<int>(std::lround(p.direction_tolerance_deg * kPi / 180.0 / step)));
+  int best = 0;
+  double best_w = -1;
+  for (int b = 0; b < nbins; ++b) {
+    double w = 0;
+    for (int k = -half; k <= half; ++k) w += hist[(b + k + nbins) % nbins];
+    if (w > best_w) { best_w = w; best = b; }
+  }
+  // Refine: each wall shows up as several Hough lines at neighbouring angles; keep the strongest line
+  // of each wall (same axis, offsets within min_line_spacing) and average their angles, vote-weighted,
+  // on the circle of period pi/2.
+  const double centre = (best + 0.5) * (kPi / 2) / nbins;
+  const double tol = p.direction_tolerance_deg * kPi / 180.0;
+  std::vector<const HoughLine*> near_peak;
+  for (const auto& l : all) {
+    double d = wrap(l.theta, kPi / 2) - centre;
+    d -= std::round(d / (kPi / 2)) * (kPi / 2);
+    if (std::fabs(d) <= tol) near_peak.push_back(&l);
+  }
+  std::sort(near_peak.begin(), near_peak.end(), [](const HoughLine* a, const HoughLine* b) { return a->votes > b->votes; });
+  std::vector<std::array<double, 3>> reps;  // axis, offset, angle
+  double cs = 0, sn = 0;
+  const double cc = std::cos(centre), sc = std::sin(centre);
+  const double mc0 = grid.frame.width * 0.5, mr0 = grid.frame.height * 0.5;
+  for (const HoughLine* l : near_peak) {
+    const double ct = std::cos(l->theta), st = std::sin(l->theta);
+    const double t = l->rho - (mc0 * ct + mr0 * st);
+    const double pc = mc0 + t * ct, pr = mr0 + t * st;
+    // Axis: is the line's normal closer to the grid's u or v direction?
+    const int axis = std::fabs(ct * cc + st * sc) >= std::fabs(-ct * sc + st * cc) ? 0 : 1;
+    const double off = axis == 0 ? pc * cc + pr * sc : -pc * sc + pr * cc;
+    bool dup = false;
+    for (const auto& r : reps)
+      if (static_cast<int>(r[0]) == axis && std::fabs(r[1] - off) < p.min_line_spacing) { dup = true; break; }
+    if (dup) continue;
+    reps.push_back({static_cast<double>(axis), off, l->theta});
+    // A thick wall has a plateau of equally strong angles: take its middle (mean of the ties).
+    double tc = 0, ts = 0;
+    for (const HoughLine* m : near_peak) {
+      if (m->votes < l->votes - 1) break;
+      const double mct = std::cos(m->theta), mst = std::sin(m->theta);
+      const double mt = m->rho - (mc0 * mct + mr0 * mst);
+      const double mpc = mc0 + mt * mct, mpr = mr0 + mt * mst;
+      const int maxis = std::fabs(mct * cc + mst * sc) >= std::fabs(-mct * sc + mst * cc) ? 0 : 1;
+      const double moff = maxis == 0 ? mpc * cc + mpr * sc : -mpc * sc + mpr * cc;
+      if (maxis != axis || std::fabs(moff - off) >= p.min_line_spacing) continue;
+      const double a = wrap(m->theta, kPi / 2);
+      tc += std::cos(4 * a);
+      ts += std::sin(4 * a);
+    }
+    const double a = std::atan2(ts, tc);
+    cs += l->votes * std::cos(a);
+    sn += l->votes * std::sin(a);
+  }
+  WallResult res;
+  // Canonical orientation in [-pi/4, pi/4): the u axis is the one closest to the image columns' axis.
+  res.theta = wrap(std::atan2(sn, cs) / 4.0 + kPi / 4, kPi / 2) - kPi / 4;
+
+  // Strong directions modulo pi, for the report.
+  {
+    const int nb = 2 * nbins;
+    std::vector<double> h(nb, 0.0), sm(nb, 0.0);
+    for (const auto& l : all) h[static_cast<int>(wrap(l.theta, kPi) / kPi * nb) % nb] += l.votes;
+    for (int b = 0; b < nb; ++b)
+      for (int k = -half; k <= half; ++k) sm[b] += h[(b + k + nb) % nb];
+    std::vector<std::pair<double, int>> peaks;
+    for (int b = 0; b < nb; ++b) {
+      bool is_max = sm[b] > 0;
+      for (int k = -2 * half; k <= 2 * half && is_max; ++k)
+        if (k != 0) {
+          const double o = sm[(b + k + nb) % nb];
+          if (o > sm[b] || (o == sm[b] && k < 0)) is_max = false;
+        }
+      if (is_max) peaks.push_back({sm[b], b});
+    }
+    std::sort(peaks.rbegin(), peaks.rend());
+    for (const auto& pk : peaks) {
+      if (pk.first < p.secondary_fraction * peaks.front().first) break;
+      res.directions.push_back((pk.second + 0.5) * kPi / nb);
+      res.direction_weights.push_back(pk.first / peaks.front().first);
+    }
+  }
+
+  // Image extent in the grid frame.
+  {
+    const double W = grid.frame.width, H = grid.frame.height;
+    const double cx[4] = {0, W, 0, W}, cy[4] = {0, 0, H, H};
+    res.u_min = res.v_min = 1e300;
+    res.u_max = res.v_max = -1e300;
+    for (int k = 0; k < 4; ++k) {
+      double u, v;
+      gridFrame(res.theta, cx[k], cy[k], u, v);
+      res.u_min = std::min(res.u_min, u); res.u_max = std::max(res.u_max, u);
+      res.v_min = std::min(res.v_min, v); res.v_max = std::max(res.v_max, v);
+    }
+  }
+
+  // Lines along the grid axes: finest resolution first, then by votes; non-maximum suppression by spacing.
+  struct Cand { int axis; double offset, votes; int scale; };
+  std::vector<Cand> cands;
+  const double mc = grid.frame.width * 0.5, mr = grid.frame.height * 0.5;
+  for (const auto& l : all) {
+    for (int axis = 0; axis < 2; ++axis) {
+      const double target = res.theta + axis * kPi / 2;
+      double d = l.theta - target;
+      d -= std::round(d / kPi) * kPi;  // lines are undirected: compare modulo pi
+      if (std::fabs(d) > tol) continue;
+      // The line's point nearest to the image centre, expressed in the grid frame.
+      const double ct = std::cos(l.theta), st = std::sin(l.theta);
+      const double t = l.rho - (mc * ct + mr * st);
+      const double pc = mc + t * ct, pr = mr + t * st;
+      double u, v;
+      gridFrame(res.theta, pc, pr, u, v);
+      cands.push_back({axis, axis == 0 ? u : v, l.votes, l.scale});
+    }
+  }
+  std::sort(cands.begin(), cands.end(), [](const Cand& a, const Cand& b) {
+    return a.scale != b.scale ? a.scale < b.scale : a.votes > b.votes;
+  });
+  for (const auto& c : cands) {
+    bool near = false;
+    for (const auto& k : res.lines)
+      if (k.axis == c.axis && std::fabs(k.offset - c.offset) < p.min_line_spacing) { near = true; break; }
+    const double lo = c.axis == 0 ? res.u_min : res.v_min, hi = c.axis == 0 ? res.u_max : res.v_max;
+    if (!near && c.offset > lo && c.offset < hi) res.lines.push_back({c.axis, c.offset, c.votes, c.scale});
+  }
+  if (res.lines.empty())
+    throw GridMapError("no wall found along the dominant direction (the map has no straight walls)");
+  std::sort(res.lines.begin(), res.lines.end(), [](const WallLine& a, const WallLine& b) {
+    return a.axis != b.axis ? a.axis < b.axis : a.offset < b.offset;
+  });
+  return res;
+}
+
+}  // namespace gridmap
+}  // namespace knowbot

@@ -1,0 +1,298 @@
+// Unit tests of cpp/gridmap on small synthetic maps whose walls, cells, areas and graph are known.
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "gridmap/builder.hpp"
+
+using namespace knowbot::gridmap;
+
+static int failures = 0;
+static int checks = 0;
+#define CHECK(cond)                                                              \
+  do {                                                                           \
+    ++checks;                                                                    \
+    if (!(cond)) {                                                               \
+      ++failures;                                                                \
+      std::fprintf(stderr, "%s:%d: CHECK failed: %s\n", __FILE__, __LINE__, #cond); \
+    }                                                                            \
+  } while (0)
+
+constexpr double kPi = 3.14159265358979323846;
+
+/** Two rooms 80 x 80 px side by side, 2-px walls, a 16-px gap in the middle wall, unknown outside. */
+GrayImage twoRooms(double rotate_deg = 0) {
+  const int W = 240, H = 160;
+  GrayImage g;
+  g.width = W;
+  g.height = H;
+  g.pixels.assign(W * H, 192);
+  const double a = rotate_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
+  const double cx = W / 2.0, cy = H / 2.0;
+  for (int r = 0; r < H; ++r)
+    for (int col = 0; col < W; ++col) {
+      // Sample the unrotated layout at the inversely rotated point.
+      const double x = col + 0.5 - cx, y = r + 0.5 - cy;
+      const double ux = c * x + s * y + 81, uy = -s * x + c * y + 41;  // layout coords: 0..162 x 0..82
+      if (ux < 0 || uy < 0 || ux >= 164 || uy >= 84) continue;
+      const bool outer = ux < 2 || ux >= 162 || uy < 2 || uy >= 82;
+      const bool middle = ux >= 81 && ux < 83 && !(uy >= 34 && uy < 50);
+      g.pixels[r * W + col] = (outer || middle) ? 0 : 255;
+    }
+  return g;
+}
+
+BuildInput inputFor(const GrayImage& img) {
+  BuildInput in;
+  in.image = img;
+  in.frame.width = img.width;
+  in.frame.height = img.height;
+  in.frame.resolution = 0.05;
+  return in;
+}
+
+void testClassify() {
+  GrayImage g;
+  g.width = 4;
+  g.height = 1;
+  g.pixels = {255, 192, 0, 240};
+  // Histogram peaks need a share of the image: use a larger image with the same greys.
+  GrayImage big;
+  big.width = 100;
+  big.height = 10;
+  for (int k = 0; k < 1000; ++k) big.pixels.push_back(k < 500 ? 255 : (k < 900 ? 192 : (k < 950 ? 0 : (k < 975 ? 240 : 100))));
+  MapFrame f;
+  f.width = 100;
+  f.height = 10;
+  ClassifyReport rep;
+  OccupancyGrid grid = classify(big, f, ClassifyParams{}, &rep);
+  CHECK(rep.free_value == 255);
+  CHECK(rep.unknown_value == 192);
+  CHECK(rep.free == 525);     // 255 and the near-white anti-aliasing 240
+  CHECK(rep.unknown == 400);  // exactly the unknown grey
+  CHECK(rep.occupied == 75);  // black and the dark grey 100
+  ClassifyParams ros;
+  ros.mode = "trinary";
+  ros.free_thresh = 0.196;
+  grid = classify(big, f, ros, &rep);
+  CHECK(rep.free == 525);
+  CHECK(rep.occupied == 50);  // p(100) = 0.61 < 0.65: unknown in ROS terms; p(0) = 1
+  CHECK(rep.unknown == 425);
+  bool threw = false;
+  try {
+    ClassifyParams bad;
+    bad.mode = "nonsense";
+    classify(big, f, bad);
+  } catch (const GridMapError&) {
+    threw = true;
+  }
+  CHECK(threw);
+  (void)g;
+}
+
+void testFrame() {
+  MapFrame f;
+  f.width = 100;
+  f.height = 50;
+  f.resolution = 0.1;
+  f.origin_x = -2;
+  f.origin_y = 3;
+  auto w = f.toWorld(0, 50);  // lower-left corner of the image
+  CHECK(std::fabs(w[0] + 2) < 1e-9 && std::fabs(w[1] - 3) < 1e-9);
+  f.origin_theta = 0.3;
+  auto p = f.toPixel(f.toWorld(12.5, 7.25)[0], f.toWorld(12.5, 7.25)[1]);
+  CHECK(std::fabs(p[0] - 12.5) < 1e-9 && std::fabs(p[1] - 7.25) < 1e-9);
+}
+
+void testWallsCellsAreasGraph() {
+  const GrayImage img = twoRooms();
+  BuildInput in = inputFor(img);
+  in.automatic = true;
+  GridMapBuilder b;
+  SemanticMapResult r = b.build(in);
+  CHECK(std::fabs(r.walls.theta) < 0.005);
+  // Walls (centre lines, pixel frame): cols 40, 121, 202 (axis 0) and rows 40, 122 (axis 1).
+  std::vector<double> xs, ys;
+  for (const auto& l : r.walls.lines) (l.axis == 0 ? xs : ys).push_back(l.offset);
+  auto near = [](const std::vector<double>& v, double x) {
+    for (double o : v)
+      if (std::fabs(o - x) <= 1.5) return true;
+    return false;
+  };
+  CHECK(xs.size() == 3);
+  CHECK(near(xs, 40) && near(xs, 121) && near(xs, 202));
+  CHECK(ys.size() == 2);
+  CHECK(near(ys, 40) && near(ys, 122));
+  // Every cell between x_min * y_min and 2 x_min * 2 y_min (border cells may be smaller).
+  const double xm = r.cells.x_min, ym = r.cells.y_min;
+  CHECK(xm >= 8 && ym >= 8);
+  int interior = 0;
+  for (const Cell& c : r.cells.cells) {
+    const double w = c.u1 - c.u0, h = c.v1 - c.v0;
+    CHECK(w < 2 * xm + 1e-6 && h < 2 * ym + 1e-6);
+    if (c.u0 > 38 && c.u1 < 202 && c.v0 > 38 && c.v1 < 122) {
+      ++interior;
+      CHECK(w >= xm - 1e-6 && h >= ym - 1e-6);
+    }
+  }
+  CHECK(interior > 0);
+  // Pixel counts add up.
+  long long total = 0;
+  for (const Cell& c : r.cells.cells) total += c.pixels;
+  CHECK(total == 240LL * 160);
+  // Connect: symmetric pairs of grid-adjacent cells, never across the closed part of the middle wall.
+  CHECK(!r.cells.connect.empty());
+  for (auto [a, bb] : r.cells.connect) {
+    const Cell &ca = r.cells.cells[a], &cb = r.cells.cells[bb];
+    CHECK(std::abs(ca.i - cb.i) + std::abs(ca.j - cb.j) == 1);
+    CHECK(ca.free > 0 && cb.free > 0);
+  }
+  // Areas: the two rooms.
+  CHECK(r.areas.areas.size() == 2);
+  const int left = r.areas.labels[80 * 240 + 70], right = r.areas.labels[80 * 240 + 170];
+  CHECK(left != 0 && right != 0 && left != right);
+  // Graph: 2 area nodes, 1 passage, 2 entrances; 4 edges.
+  int n_area = 0, n_pass = 0, n_ent = 0;
+  for (const auto& n : r.graph.nodes) {
+    n_area += n.kind == "area";
+    n_pass += n.kind == "passage";
+    n_ent += n.kind == "entrance";
+  }
+  CHECK(n_area == 2 && n_pass == 1 && n_ent == 2);
+  CHECK(r.graph.edges.size() == 4);
+  for (const auto& n : r.graph.nodes)
+    if (n.kind == "passage") CHECK(std::fabs(n.col - 120) <= 2 && std::fabs(n.row - 80) <= 4);
+  // Shortest path between a cell of each room: area, entrance, passage, entrance, area.
+  const int ca = r.cells.pixel_cell[80 * 240 + 60], cb = r.cells.pixel_cell[80 * 240 + 180];
+  double len = 0;
+  auto path = r.pathBetweenCells(ca, cb, &len);
+  CHECK(path.size() == 5);
+  if (path.size() == 5) {
+    CHECK(r.graph.nodes[path[0]].kind == "area" && r.graph.nodes[path[2]].kind == "passage");
+    CHECK(len > 80 && len < 200);
+  }
+  // Same room: a single node.
+  CHECK(r.pathBetweenCells(ca, r.cells.pixel_cell[70 * 240 + 70]).size() == 1);
+}
+
+void testTagsAndDoors() {
+  const GrayImage img = twoRooms();
+  BuildInput in = inputFor(img);
+  in.tags = {{170.5, 80.5}, {60.5, 60.5}};  // right room first
+  DoorSpec door;
+  door.col = 120;
+  door.row = 80;
+  door.theta = 0;  // passage along +x
+  door.width = 16;
+  in.doors = {door};
+  SemanticMapResult r = GridMapBuilder().build(in);
+  CHECK(r.areas.areas.size() == 2);
+  CHECK(r.areas.areas[0].tag == 0 && r.areas.areas[1].tag == 1);
+  CHECK(r.areas.labels[80 * 240 + 170] == 1 && r.areas.labels[80 * 240 + 60] == 2);
+  int n_door = 0, n_pass = 0;
+  for (const auto& n : r.graph.nodes) {
+    n_door += n.kind == "door";
+    n_pass += n.kind == "passage";
+  }
+  CHECK(n_door == 1 && n_pass == 0);
+  bool cross = false;
+  for (const auto& e : r.graph.edges) cross |= e.behaviour == "cross_door";
+  CHECK(cross);
+  // A tag inside a wall is an error.
+  in.tags = {{39.5, 80.5}};
+  bool threw = false;
+  try {
+    GridMapBuilder().build(in);
+  } catch (const GridMapError& e) {
+    threw = std::string(e.what()).find("room tag 0") != std::string::npos;
+  }
+  CHECK(threw);
+}
+
+void testRotated() {
+  const GrayImage img = twoRooms(30);
+  BuildInput in = inputFor(img);
+  in.automatic = true;
+  SemanticMapResult r = GridMapBuilder().build(in);
+  // 30 degrees counter-clockwise on the image is -30 degrees in the pixel frame (rows grow downwards).
+  CHECK(std::fabs(std::fabs(r.walls.theta) - kPi / 6) < 0.01);
+  CHECK(r.areas.areas.size() == 2);
+}
+
+void testObjects() {
+  std::vector<std::array<double, 2>> sq = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  CHECK(std::fabs(clippedArea(sq, 1, 3, 1, 3) - 1.0) < 1e-12);
+  CHECK(std::fabs(clippedArea(sq, -1, 5, -1, 5) - 4.0) < 1e-12);
+  CHECK(clippedArea(sq, 3, 4, 0, 1) == 0.0);
+  const GrayImage img = twoRooms();
+  BuildInput in = inputFor(img);
+  in.automatic = true;
+  ObjectSpec o;
+  o.col = 60;
+  o.row = 60;
+  o.theta = 0;
+  o.width = 6;
+  o.depth = 3;
+  in.objects = {o};
+  SemanticMapResult r = GridMapBuilder().build(in);
+  const ObjectPlacement& pl = r.objects[0];
+  CHECK(!pl.cells.empty());
+  CHECK(pl.centre_cell == r.cells.pixel_cell[59 * 240 + 59] || pl.centre_cell == r.cells.pixel_cell[60 * 240 + 60]);
+  double sum = 0;
+  for (double a : pl.overlap) sum += a;
+  CHECK(std::fabs(sum - 18.0) < 1e-6);  // the footprint lies wholly inside the map
+  CHECK(pl.area_sgm >= 18.0);
+  CHECK(pl.width_sgm >= 6 - 1e-9 && pl.depth_sgm >= 3 - 1e-9);
+  in.objects[0].width = 0;
+  bool threw = false;
+  try {
+    GridMapBuilder().build(in);
+  } catch (const GridMapError&) {
+    threw = true;
+  }
+  CHECK(threw);
+}
+
+void testBadMaps() {
+  GrayImage unk;
+  unk.width = 50;
+  unk.height = 50;
+  unk.pixels.assign(2500, 192);
+  bool threw = false;
+  try {
+    GridMapBuilder().build(inputFor(unk));
+  } catch (const GridMapError& e) {
+    threw = std::string(e.what()).find("no free space") != std::string::npos;
+  }
+  CHECK(threw);
+  GrayImage nowall = unk;
+  nowall.pixels.assign(2500, 255);
+  threw = false;
+  try {
+    GridMapBuilder().build(inputFor(nowall));
+  } catch (const GridMapError& e) {
+    threw = std::string(e.what()).find("no occupied") != std::string::npos;
+  }
+  CHECK(threw);
+}
+
+int main() {
+  const std::vector<std::pair<const char*, std::function<void()>>> tests = {
+      {"classify", testClassify}, {"frame", testFrame}, {"walls_cells_areas_graph", testWallsCellsAreasGraph},
+      {"tags_and_doors", testTagsAndDoors}, {"rotated", testRotated}, {"objects", testObjects}, {"bad_maps", testBadMaps}};
+  for (const auto& [name, fn] : tests) {
+    const int before = failures;
+    try {
+      fn();
+    } catch (const std::exception& e) {
+      ++failures;
+      std::fprintf(stderr, "%s: unexpected exception: %s\n", name, e.what());
+    }
+    std::printf("%-28s %s\n", name, failures == before ? "ok" : "FAILED");
+  }
+  std::printf("%d checks, %d failures\n", checks, failures);
+  return failures == 0 ? 0 : 1;
+}
