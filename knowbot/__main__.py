@@ -1,0 +1,5 @@
+import sys
+
+from knowbot.cli import main
+
+sys.exit(main())
