@@ -65,6 +65,7 @@ void applyParams(BuildParams& p, const py::dict& d) {
       {"areas.door_ratio", [&](const py::handle& v) { p.areas.door_ratio = v.cast<double>(); }},
       {"areas.min_persistence", [&](const py::handle& v) { p.areas.min_persistence = v.cast<double>(); }},
       {"areas.min_area", [&](const py::handle& v) { p.areas.min_area = v.cast<double>(); }},
+      {"areas.min_width", [&](const py::handle& v) { p.areas.min_width = v.cast<double>(); }},
       {"areas.speck_area", [&](const py::handle& v) { p.areas.speck_area = v.cast<double>(); }},
       {"areas.door_thickness", [&](const py::handle& v) { p.areas.door_thickness = v.cast<double>(); }},
       {"areas.door_extension", [&](const py::handle& v) { p.areas.door_extension = v.cast<double>(); }},

@@ -101,7 +101,8 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
                         bool automatic, const AreaParams& p) {
   if (!(p.door_ratio > 0 && p.door_ratio <= 1)) throw GridMapError("areas: door_ratio must be in (0, 1]");
   if (!(p.min_persistence >= 0)) throw GridMapError("areas: min_persistence must be >= 0");
-  if (!(p.min_area >= 0) || !(p.speck_area >= 0)) throw GridMapError("areas: min_area and speck_area must be >= 0");
+  if (!(p.min_area >= 0) || !(p.speck_area >= 0) || !(p.min_width >= 0))
+    throw GridMapError("areas: min_area, min_width and speck_area must be >= 0");
   if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
   const int W = grid.frame.width, H = grid.frame.height;
   const size_t N = static_cast<size_t>(W) * H;
@@ -166,26 +167,29 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
       if (c < 0 || r < 0 || c >= W || r >= H) throw GridMapError("room tag " + std::to_string(k) + " is outside the map");
       int pix = r * W + c;
       if (!allow[pix]) throw GridMapError("room tag " + std::to_string(k) + " is not in free space (inside a wall, unknown space or on a door)");
-      // Uphill to the nearest maximum of the distance, so the marker sits in the room's open part.
-      for (int steps = 0; steps < W + H; ++steps) {
-        const int pc = pix % W, pr = pix / W;
-        int best = pix;
-        for (int dr = -1; dr <= 1; ++dr)
-          for (int dc = -1; dc <= 1; ++dc) {
-            const int nc = pc + dc, nr = pr + dr;
-            if (nc < 0 || nr < 0 || nc >= W || nr >= H) continue;
-            const int n = nr * W + nc;
-            if (allow[n] && res.distance[n] > res.distance[best]) best = n;
-          }
-        if (best == pix) break;
-        if (res.labels[best] != 0) break;  // another tag's marker: stay here
-        pix = best;
+      // The marker is the largest free disk around the tag (the open space the user stands in), so the
+      // flood starts from the room's body and not from a point that may sit next to a wall.
+      const double radius = std::max(0.0, res.distance[pix] - 1.0);
+      const int rad = static_cast<int>(std::floor(radius));
+      const int label = static_cast<int>(tag_of_label.size());
+      bool placed = false;
+      for (int dr = -rad; dr <= rad; ++dr)
+        for (int dc = -rad; dc <= rad; ++dc) {
+          const int nc = c + dc, nr = r + dr;
+          if (nc < 0 || nr < 0 || nc >= W || nr >= H || dc * dc + dr * dr > radius * radius) continue;
+          const int n = nr * W + nc;
+          if (!allow[n] || res.labels[n] != 0) continue;
+          res.labels[n] = label;
+          seeds.push_back(n);
+          placed = true;
+        }
+      if (!placed && res.labels[pix] == 0) {
+        res.labels[pix] = label;
+        seeds.push_back(pix);
+        placed = true;
       }
-      if (res.labels[pix] != 0) pix = r * W + c;  // two tags on one spot: keep the tag's own pixel
-      if (res.labels[pix] != 0) continue;         // the very same pixel: the earlier tag names the area
-      res.labels[pix] = static_cast<int32_t>(tag_of_label.size());
+      if (!placed) continue;  // on another tag's marker: that tag names the area
       tag_of_label.push_back(static_cast<int>(k));
-      seeds.push_back(pix);
     }
     flood.run(seeds, qmax);
   }
@@ -211,7 +215,13 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   // Merge small segments into the neighbour with the longest shared border (tagged areas always stay).
   const int L = static_cast<int>(tag_of_label.size());
   std::vector<long long> size(L, 0);
-  for (size_t i = 0; i < N; ++i) size[res.labels[i]]++;
+  std::vector<float> peak(L, 0.f);
+  for (size_t i = 0; i < N; ++i) {
+    size[res.labels[i]]++;
+    peak[res.labels[i]] = std::max(peak[res.labels[i]], res.distance[i]);
+  }
+  // Too small, or too narrow for a robot to stand in: not an area of its own.
+  auto minor = [&](int a) { return size[a] < p.min_area || 2.0 * peak[a] < p.min_width; };
   std::vector<std::map<int, long long>> border(L);
   for (int r = 0; r < H; ++r)
     for (int c = 0; c < W; ++c) {
@@ -235,14 +245,14 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   while (true) {
     int small = -1;
     for (int a = 1; a < L; ++a)
-      if (target[a] == a && tag_of_label[a] < 0 && size[a] < p.min_area && size[a] > 0 && (small < 0 || size[a] < size[small]))
+      if (target[a] == a && tag_of_label[a] < 0 && size[a] > 0 && minor(a) && (small < 0 || size[a] < size[small]))
         small = a;
     if (small < 0) break;
     int best = -1;
     long long best_len = 0;
     for (const auto& kv : border[small])
       if (kv.second > best_len || (kv.second == best_len && kv.first < best)) { best = kv.first; best_len = kv.second; }
-    if (best < 0) {  // isolated speck of free space
+    if (best < 0) {  // isolated speck or sliver of free space
       target[small] = 0;
       res.unassigned_free += size[small];
       size[small] = 0;
@@ -250,6 +260,7 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
     }
     target[small] = best;
     size[best] += size[small];
+    peak[best] = std::max(peak[best], peak[small]);
     size[small] = 0;
     for (const auto& kv : border[small]) {
       if (kv.first == best) continue;

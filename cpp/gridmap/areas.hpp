@@ -10,7 +10,8 @@
  *    higher maximum by a saddle at most door_ratio times their height (a door between two rooms) are
  *    rooms of their own; the others are bumps of one room (union-find over pixels in decreasing distance,
  *    i.e. the persistence of the maxima).
- *  Segments smaller than min_area join the neighbour they share the longest border with.
+ *  Segments smaller than min_area, or too narrow to hold a disk of diameter min_width, join the
+ *  neighbour they share the longest border with; isolated ones are left out (label 0).
  */
 #include <cstdint>
 #include <vector>
@@ -22,9 +23,10 @@ namespace gridmap {
 
 /** \brief Parameters of the segmentation (lengths in pixels). */
 struct AreaParams {
-  double door_ratio = 0.7;       ///< automatic: saddle / lower peak at or below which two maxima are two rooms, (0, 1]
+  double door_ratio = 0.8;       /// automatic: saddle / lower peak at or below which two maxima are two rooms, (0, 1]
   double min_persistence = 3.0;  ///< automatic: ... and the lower peak rises at least this above the saddle (px), >= 0
   double min_area = 400.0;       ///< smaller segments join a neighbour; isolated ones are dropped (px^2), >= 0
+  double min_width = 6.0;        ///< so do segments without a free disk of this diameter (px), >= 0
   double speck_area = 16.0;      ///< obstacle blobs smaller than this do not shape the distance transform (px^2), >= 0
   double door_thickness = 2.0;   ///< thickness of the barrier drawn across a door (px), >= 1
   double door_extension = 3.0;   ///< the barrier extends this much beyond each side of the opening (px), >= 0
@@ -41,11 +43,11 @@ struct AreaInfo {
 
 /** \brief The segmentation. */
 struct AreaResult {
-  std::vector<int32_t> labels;  ///< per pixel: area id, 0 = not free (or an isolated free speck)
+  std::vector<int32_t> labels;  ///< per pixel: area id, 0 = not free (or an isolated free speck or sliver)
   std::vector<float> distance;  ///< per pixel: distance transform of free space (px)
   std::vector<uint8_t> barrier; ///< per pixel: 1 where a door barrier was drawn
   std::vector<AreaInfo> areas;
-  long long unassigned_free = 0;  ///< free pixels left out (isolated specks smaller than min_area)
+  long long unassigned_free = 0;  ///< free pixels left out (isolated specks and slivers)
 };
 
 /** \brief Segments free space. \throws GridMapError on invalid parameters or a tag outside free space. */

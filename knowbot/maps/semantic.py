@@ -33,7 +33,8 @@ class MapParams:
     door_ratio: automatic areas: two distance maxima are two rooms when the saddle between them is at
         most this fraction of the lower one (a door is much narrower than the rooms it joins).
     min_persistence: ... and the lower maximum rises at least this far above the saddle.
-    min_area: segments smaller than this (m^2) join their neighbour.
+    min_area: segments smaller than this (m^2) join their neighbour (isolated ones are left out).
+    min_width: so do segments too narrow to hold a free disk of this diameter (m).
     """
     scales: tuple[int, ...] = (1, 2, 4)
     theta_step_deg: float = 0.5
@@ -42,9 +43,10 @@ class MapParams:
     min_line_spacing: float = 0.4
     min_connect_width: float = 0.1
     min_overlap_fraction: float = 0.02
-    door_ratio: float = 0.7
+    door_ratio: float = 0.8
     min_persistence: float = 0.15
     min_area: float = 1.0
+    min_width: float = 0.3
     speck_area: float = 0.04
     door_extension: float = 0.15
     entrance_offset: float = 0.6
@@ -64,6 +66,7 @@ class MapParams:
             "areas.door_ratio": float(self.door_ratio),
             "areas.min_persistence": self.min_persistence / r,
             "areas.min_area": self.min_area / (r * r),
+            "areas.min_width": self.min_width / r,
             "areas.speck_area": self.speck_area / (r * r),
             "areas.door_extension": self.door_extension / r,
             "graph.entrance_offset": max(1.0, self.entrance_offset / r),
