@@ -23,7 +23,7 @@ namespace gridmap {
 
 /** \brief Parameters of the segmentation (lengths in pixels). */
 struct AreaParams {
-  double door_ratio = 0.8;       /// automatic: saddle / lower peak at or below which two maxima are two rooms, (0, 1]
+  double door_ratio = 0.8;       ///< automatic: saddle / lower peak at or below which two maxima are two rooms, (0, 1]
   double min_persistence = 3.0;  ///< automatic: ... and the lower peak rises at least this above the saddle (px), >= 0
   double min_area = 400.0;       ///< smaller segments join a neighbour; isolated ones are dropped (px^2), >= 0
   double min_width = 6.0;        ///< so do segments without a free disk of this diameter (px), >= 0

@@ -14,7 +14,7 @@ namespace gridmap {
 struct ObjectParams {
   /** A cell is covered when the footprint's overlap with it is at least this fraction of the footprint
    *  (the cell holding the object's centre is always covered), [0, 1). */
-  double min_overlap_fraction = 0.02;
+  double min_overlap_fraction = 0.2;
 };
 
 /** \brief Where one object lands in the grid. */

@@ -19,7 +19,7 @@ struct WallParams {
   double theta_step_deg = 0.5;          ///< Hough angular resolution, (0, 5]
   double min_wall_length = 20.0;        ///< votes (pixels on the line) a wall needs, > 0
   double direction_tolerance_deg = 3.0; ///< lines within this of a grid axis are walls of that axis, (0, 20]
-  double min_line_spacing = 8.0;        ///< parallel walls closer than this are one wall, >= 2
+  double min_line_spacing = 9.0;        ///< parallel walls closer than this are one wall, >= 2
   double secondary_fraction = 0.25;     ///< report a direction whose weight is at least this x the dominant
   int max_lines_per_scale = 4000;       ///< strongest Hough lines considered per resolution
 };

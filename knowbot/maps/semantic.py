@@ -40,9 +40,9 @@ class MapParams:
     theta_step_deg: float = 0.5
     direction_tolerance_deg: float = 3.0
     min_wall_length: float = 1.0
-    min_line_spacing: float = 0.4
+    min_line_spacing: float = 0.45
     min_connect_width: float = 0.1
-    min_overlap_fraction: float = 0.02
+    min_overlap_fraction: float = 0.2
     door_ratio: float = 0.8
     min_persistence: float = 0.15
     min_area: float = 1.0
