@@ -52,7 +52,7 @@ test: build
 	$(PY) -m pytest -q tests/python
 
 bench: build
-	$(PY) bench/bench_map_build.py --out bench/results/map_build.json
+	$$(command -v taskset >/dev/null && echo taskset -c 0) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
 
 clean:
 	rm -rf build out $(VENV)
