@@ -40,8 +40,8 @@ def _parser() -> argparse.ArgumentParser:
     b.add_argument("--json", action="store_true", help="print the summary as JSON")
     r = msub.add_parser("route", help="shortest route between two points of a built map")
     r.add_argument("semantic_map", help="semantic_map.json or its folder")
-    r.add_argument("start", type=float, nargs=2, metavar=("X", "Y"))
-    r.add_argument("goal", type=float, nargs=2, metavar=("X", "Y"))
+    r.add_argument("start", type=float, nargs=2, metavar="start", help="X Y of the start, metres")
+    r.add_argument("goal", type=float, nargs=2, metavar="goal", help="X Y of the goal, metres")
     r.add_argument("--json", action="store_true")
 
     ex = sub.add_parser("experiments", help="regenerate the thesis's tables next to our figures")
@@ -95,7 +95,14 @@ def _map_build(args: argparse.Namespace) -> int:
 
     world = World.load(args.world) if args.world else None
     map_path = args.map
-    m = MetricMap.load(map_path, resolution=args.resolution, classification=args.classify)
+    resolution = args.resolution
+    if resolution is None and world is not None:
+        resolution = world.resolution  # the world file's resolution is for a map given as a bare image
+    if (args.resolution is not None and world is not None and world.resolution is not None
+            and args.resolution != world.resolution):
+        raise KnowbotError(f"--resolution {args.resolution} disagrees with the world file's {world.resolution}",
+                           path=args.world, field="resolution")
+    m = MetricMap.load(map_path, resolution=resolution, classification=args.classify)
     if world is not None and world.map.resolve() != Path(map_path).resolve():
         raise KnowbotError(f"the world file names the map {world.map}, not {map_path}", path=args.world, field="map")
     prog = Progress(f"map build {Path(map_path).name}", total=6)

@@ -89,7 +89,9 @@ class World:
         """Reads and validates a world file. \\raises KnowbotError naming the file and the field."""
         path = Path(path)
         try:
-            text = path.read_text()
+            text = path.read_text(encoding="utf-8")
+        except UnicodeDecodeError:
+            raise KnowbotError("not a YAML text file (not UTF-8)", path=str(path)) from None
         except OSError as e:
             raise KnowbotError(f"cannot read the world file ({e.strerror})", path=str(path)) from None
         try:
@@ -181,6 +183,8 @@ class World:
                 raise p.error("robot", "must be a mapping with a pose")
             p.keys(r, "robot", {"pose", "theta_deg"}, {"pose"})
             pose = p.numbers(r["pose"], "robot.pose", (2, 3))
+            if len(pose) == 3 and "theta_deg" in r:
+                raise p.error("robot.pose", "give theta either in pose or as theta_deg, not both")
             w.robot_pose = (pose[0], pose[1], pose[2] if len(pose) == 3 else p.angle(r, "robot", default=0.0))
         for i, a in enumerate(w.doors):
             for j in range(i + 1, len(w.doors)):

@@ -85,55 +85,47 @@ WallResult detectWalls(const OccupancyGrid& grid, const WallParams& p) {
     for (int k = -half; k <= half; ++k) w += hist[(b + k + nbins) % nbins];
     if (w > best_w) { best_w = w; best = b; }
   }
-  // Refine: each wall shows up as several Hough lines at neighbouring angles; keep the strongest line
-  // of each wall (same axis, offsets within min_line_spacing) and average their angles, vote-weighted,
-  // on the circle of period pi/2.
+  // Refine: the Hough accumulator keeps one angle of a plateau of equally strong ones, so instead take
+  // the angle, within the tolerance of the peak, at which the occupied pixels' projections onto both grid
+  // axes are sharpest (largest sum of squared 1-px bin counts), to a tenth of the Hough step, with a
+  // parabolic fit around the best.
   const double centre = (best + 0.5) * (kPi / 2) / nbins;
   const double tol = p.direction_tolerance_deg * kPi / 180.0;
-  std::vector<const HoughLine*> near_peak;
-  for (const auto& l : all) {
-    double d = wrap(l.theta, kPi / 2) - centre;
-    d -= std::round(d / (kPi / 2)) * (kPi / 2);
-    if (std::fabs(d) <= tol) near_peak.push_back(&l);
-  }
-  std::sort(near_peak.begin(), near_peak.end(), [](const HoughLine* a, const HoughLine* b) { return a->votes > b->votes; });
-  std::vector<std::array<double, 3>> reps;  // axis, offset, angle
-  double cs = 0, sn = 0;
-  const double cc = std::cos(centre), sc = std::sin(centre);
-  const double mc0 = grid.frame.width * 0.5, mr0 = grid.frame.height * 0.5;
-  for (const HoughLine* l : near_peak) {
-    const double ct = std::cos(l->theta), st = std::sin(l->theta);
-    const double t = l->rho - (mc0 * ct + mr0 * st);
-    const double pc = mc0 + t * ct, pr = mr0 + t * st;
-    // Axis: is the line's normal closer to the grid's u or v direction?
-    const int axis = std::fabs(ct * cc + st * sc) >= std::fabs(-ct * sc + st * cc) ? 0 : 1;
-    const double off = axis == 0 ? pc * cc + pr * sc : -pc * sc + pr * cc;
-    bool dup = false;
-    for (const auto& r : reps)
-      if (static_cast<int>(r[0]) == axis && std::fabs(r[1] - off) < p.min_line_spacing) { dup = true; break; }
-    if (dup) continue;
-    reps.push_back({static_cast<double>(axis), off, l->theta});
-    // A thick wall has a plateau of equally strong angles: take its middle (mean of the ties).
-    double tc = 0, ts = 0;
-    for (const HoughLine* m : near_peak) {
-      if (m->votes < l->votes - 1) break;
-      const double mct = std::cos(m->theta), mst = std::sin(m->theta);
-      const double mt = m->rho - (mc0 * mct + mr0 * mst);
-      const double mpc = mc0 + mt * mct, mpr = mr0 + mt * mst;
-      const int maxis = std::fabs(mct * cc + mst * sc) >= std::fabs(-mct * sc + mst * cc) ? 0 : 1;
-      const double moff = maxis == 0 ? mpc * cc + mpr * sc : -mpc * sc + mpr * cc;
-      if (maxis != axis || std::fabs(moff - off) >= p.min_line_spacing) continue;
-      const double a = wrap(m->theta, kPi / 2);
-      tc += std::cos(4 * a);
-      ts += std::sin(4 * a);
+  std::vector<std::array<float, 2>> occ;
+  for (int r = 0; r < grid.frame.height; ++r)
+    for (int c = 0; c < grid.frame.width; ++c)
+      if (grid.at(c, r) == CellState::Occupied) occ.push_back({c + 0.5f, r + 0.5f});
+  const double fine = step / 10.0;
+  const int nsteps = static_cast<int>(std::ceil(tol / fine));
+  const int span = grid.frame.width + grid.frame.height + 2;
+  std::vector<double> energy(2 * nsteps + 1, 0.0);
+  std::vector<int> hist_u(2 * span + 1), hist_v(2 * span + 1);
+  for (int k = -nsteps; k <= nsteps; ++k) {
+    const double a = centre + k * fine, ca = std::cos(a), sa = std::sin(a);
+    std::fill(hist_u.begin(), hist_u.end(), 0);
+    std::fill(hist_v.begin(), hist_v.end(), 0);
+    for (const auto& q : occ) {
+      ++hist_u[static_cast<int>(std::floor(q[0] * ca + q[1] * sa)) + span];
+      ++hist_v[static_cast<int>(std::floor(-q[0] * sa + q[1] * ca)) + span];
     }
-    const double a = std::atan2(ts, tc);
-    cs += l->votes * std::cos(a);
-    sn += l->votes * std::sin(a);
+    double e = 0;
+    for (int h : hist_u) e += static_cast<double>(h) * h;
+    for (int h : hist_v) e += static_cast<double>(h) * h;
+    energy[k + nsteps] = e;
   }
+  int kbest = 0;
+  for (int k = 1; k < static_cast<int>(energy.size()); ++k)
+    if (energy[k] > energy[kbest]) kbest = k;
+  double offset = 0;
+  if (kbest > 0 && kbest + 1 < static_cast<int>(energy.size())) {
+    const double em = energy[kbest - 1], e0 = energy[kbest], ep = energy[kbest + 1];
+    const double den = em - 2 * e0 + ep;
+    if (den < 0) offset = 0.5 * (em - ep) / den;
+  }
+  const double refined = centre + (kbest - nsteps + offset) * fine;
   WallResult res;
   // Canonical orientation in [-pi/4, pi/4): the u axis is the one closest to the image columns' axis.
-  res.theta = wrap(std::atan2(sn, cs) / 4.0 + kPi / 4, kPi / 2) - kPi / 4;
+  res.theta = wrap(refined + kPi / 4, kPi / 2) - kPi / 4;
 
   // Strong directions modulo pi, for the report.
   {

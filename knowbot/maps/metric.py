@@ -84,7 +84,9 @@ class MetricMap:
     @classmethod
     def _from_yaml(cls, path: Path) -> MetricMap:
         try:
-            data = yaml.safe_load(path.read_text())
+            data = yaml.safe_load(path.read_text(encoding="utf-8"))
+        except UnicodeDecodeError:
+            raise KnowbotError("not a YAML text file (not UTF-8)", path=str(path)) from None
         except OSError as e:
             raise KnowbotError(f"cannot read ({e.strerror})", path=str(path)) from None
         except yaml.YAMLError as e:
@@ -111,7 +113,8 @@ class MetricMap:
             raise KnowbotError("must be > 0", path=str(path), field="resolution")
         origin = data["origin"]
         if (not isinstance(origin, list) or len(origin) not in (2, 3)
-                or any(isinstance(v, bool) or not isinstance(v, (int, float)) for v in origin)):
+                or any(isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
+                       for v in origin)):
             raise KnowbotError(f"must be [x, y, yaw], got {origin!r}", path=str(path), field="origin")
         negate = data.get("negate", 0)
         if negate not in (0, 1, True, False):

@@ -44,6 +44,7 @@ def world_facts(m: SemanticGridMap) -> str:
     """Writes the facts: map_info/2, cell/7, cell_occupancy/4, connect/2, area/3, cell_area/2, door/6,
     object/9, object_cell/2, object_ref_cell/2, node/5, node_area/2, edge/4."""
     L: list[str] = [
+        ":- encoding(utf8).",
         "% knowbot semantic map: world facts (generated; see prolog/semantic_map.pl for the schema).",
         f"% source: {m.source.replace(chr(10), ' ')}",
         ":- discontiguous map_info/2, cell/7, cell_occupancy/4, connect/2, area/3, cell_area/2, door/6,",

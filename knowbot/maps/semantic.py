@@ -255,6 +255,8 @@ class SemanticGridMap:
 
     @classmethod
     def from_dict(cls, d: dict[str, Any], source: str = "<dict>") -> SemanticGridMap:
+        if not isinstance(d, dict):
+            raise KnowbotError(f"not a knowbot semantic map (a JSON {type(d).__name__}, not an object)", path=source)
         if d.get("format") != FORMAT:
             raise KnowbotError(f"not a knowbot semantic map (format {d.get('format')!r})", path=source)
         if d.get("version") != FORMAT_VERSION:
@@ -273,7 +275,7 @@ class SemanticGridMap:
                 seconds=dict(d["seconds"]),
                 states=_rle_decode(d["states"], (h, w), np.uint8),
                 area_labels=_rle_decode(d["area_labels"], (h, w), np.uint16))
-        except (KeyError, TypeError, ValueError) as e:
+        except (KeyError, TypeError, ValueError, AttributeError, IndexError) as e:
             raise KnowbotError(f"malformed semantic map ({type(e).__name__}: {e})", path=source) from None
         return cls(**kw)
 
@@ -286,13 +288,20 @@ class SemanticGridMap:
         except OSError as e:
             raise KnowbotError(f"cannot create the output folder ({e.strerror})", path=str(out)) from None
         paths = {"json": out / "semantic_map.json", "areas": out / "areas.png", "prolog": out / "world.pl"}
-        _atomic_write(paths["json"], lambda p: Path(p).write_text(json.dumps(self.to_dict())))
-        _atomic_write(paths["areas"], lambda p: _core.gridmap.write_png16(p, self.area_labels), suffix=".png")
-        _atomic_write(paths["prolog"], lambda p: Path(p).write_text(self.to_prolog()))
+        writers: list[tuple[Path, Callable[[str], Any], str]] = [
+            (paths["json"], lambda p: Path(p).write_text(json.dumps(self.to_dict()), encoding="utf-8"), ""),
+            (paths["areas"], lambda p: _core.gridmap.write_png16(p, self.area_labels), ".png"),
+            (paths["prolog"], lambda p: Path(p).write_text(self.to_prolog(), encoding="utf-8"), ""),
+        ]
         if render:
             from knowbot.maps.render import render_semantic_map
             paths["png"] = out / "semantic_map.png"
-            _atomic_write(paths["png"], lambda p: render_semantic_map(self).save(p, format="PNG"), suffix=".png")
+            writers.append((paths["png"], lambda p: render_semantic_map(self).save(p, format="PNG"), ".png"))
+        for target, write, suffix in writers:
+            try:
+                _atomic_write(target, write, suffix=suffix)
+            except (OSError, ValueError) as e:
+                raise KnowbotError(f"cannot write ({getattr(e, 'strerror', None) or e})", path=str(target)) from None
         return paths
 
     @classmethod
@@ -302,7 +311,9 @@ class SemanticGridMap:
         if p.is_dir():
             p = p / "semantic_map.json"
         try:
-            d = json.loads(p.read_text())
+            d = json.loads(p.read_text(encoding="utf-8"))
+        except UnicodeDecodeError:
+            raise KnowbotError("not a text file (not UTF-8)", path=str(p)) from None
         except OSError as e:
             raise KnowbotError(f"cannot read ({e.strerror})", path=str(p)) from None
         except json.JSONDecodeError as e:
@@ -379,8 +390,12 @@ def _assemble(m: MetricMap, world: World, r: dict, automatic: bool, seconds: dic
         c, rw = m.to_pixel(t.x, t.y)
         tag_areas[k] = int(labels[math.floor(rw), math.floor(c)])
     named: dict[int, tuple[str, str]] = {}
-    for k, a_id in tag_areas.items():  # in automatic mode, tags name the area they fall in
-        if a_id and a_id not in named:
+    for a in r["areas"]["areas"]:  # areas seeded by a tag carry its name
+        if int(a["tag"]) >= 0:
+            t = world.rooms[int(a["tag"])]
+            named[int(a["id"])] = (t.label, t.concept)
+    for k, a_id in tag_areas.items():  # other tags (automatic mode) name the area they fall in
+        if a_id and a_id not in named and k not in {int(a["tag"]) for a in r["areas"]["areas"]}:
             named[a_id] = (world.rooms[k].label, world.rooms[k].concept)
     for a in r["areas"]["areas"]:
         aid = int(a["id"])

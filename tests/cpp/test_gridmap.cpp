@@ -113,7 +113,7 @@ void testWallsCellsAreasGraph() {
   in.automatic = true;
   GridMapBuilder b;
   SemanticMapResult r = b.build(in);
-  CHECK(std::fabs(r.walls.theta) < 0.005);
+  CHECK(std::fabs(r.walls.theta) < 0.002);
   // Walls (centre lines, pixel frame): cols 40, 121, 202 (axis 0) and rows 40, 122 (axis 1).
   std::vector<double> xs, ys;
   for (const auto& l : r.walls.lines) (l.axis == 0 ? xs : ys).push_back(l.offset);
@@ -218,7 +218,7 @@ void testRotated() {
   in.automatic = true;
   SemanticMapResult r = GridMapBuilder().build(in);
   // 30 degrees counter-clockwise on the image is -30 degrees in the pixel frame (rows grow downwards).
-  CHECK(std::fabs(std::fabs(r.walls.theta) - kPi / 6) < 0.01);
+  CHECK(std::fabs(std::fabs(r.walls.theta) - kPi / 6) < 0.003);
   CHECK(r.areas.areas.size() == 2);
 }
 

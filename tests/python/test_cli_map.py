@@ -50,10 +50,6 @@ def test_help(run_cli):
     assert rc == 0 and "build" in out and "route" in out
 
 
-@pytest.mark.xfail(reason="BUG: cli.py _parser: `map route` declares its positionals start/goal with "
-                          "metavar=('X', 'Y'); argparse cannot format a tuple metavar on a positional, so "
-                          "`knowbot map route --help` raises ValueError (traceback, exit 1)", strict=True,
-                   raises=ValueError)
 def test_route_help(run_cli):
     rc, out, _ = run_cli("map", "route", "--help")
     assert rc == 0 and "--json" in out and "X Y" in out
@@ -73,10 +69,6 @@ def test_usage_errors_exit_2(run_cli):
     assert rc == 2 and "knowbot: error:" in err and "'x'" in err
 
 
-@pytest.mark.xfail(reason="BUG: cli.py _parser: with the tuple metavar of `map route`'s positionals, a missing "
-                          "goal (`knowbot map route DIR 1 2`) makes argparse raise TypeError while building "
-                          "its 'the following arguments are required' message: traceback, exit 1, not 2",
-                   strict=True, raises=TypeError)
 def test_route_missing_goal_exit_2(run_cli):
     rc, out, err = run_cli("map", "route", "dir", "1", "2")
     assert rc == 2 and "knowbot: error:" in err and "goal" in err
@@ -232,9 +224,6 @@ def test_build_output_is_a_file(two_rooms: TwoRooms, run_cli, tmp_path: Path):
     _error(*run_cli("map", "build", two_rooms.yaml, "--out", f), str(f))
 
 
-@pytest.mark.xfail(reason="BUG: semantic.py SemanticGridMap.save: an OSError while writing an output file "
-                          "(semantic_map.json is a folder) is not a KnowbotError, so the CLI shows a traceback",
-                   strict=True, raises=OSError)
 def test_build_output_file_unwritable(two_rooms: TwoRooms, run_cli, tmp_path: Path):
     (tmp_path / "semantic_map.json").mkdir()
     _error(*run_cli("map", "build", two_rooms.yaml, "--out", tmp_path), "semantic_map.json")
@@ -286,18 +275,11 @@ def test_build_world_file_missing(two_rooms: TwoRooms, run_cli, tmp_path: Path):
     _error(*run_cli("map", "build", two_rooms.yaml, "--world", wp, "--out", tmp_path / "o"), str(wp), "cannot read")
 
 
-@pytest.mark.xfail(reason="BUG: world.py World.load: a --world that is not text (here the map's PNG) raises "
-                          "UnicodeDecodeError; the CLI prints a traceback instead of 'knowbot: error:'",
-                   strict=True, raises=UnicodeDecodeError)
 def test_build_world_file_is_an_image(two_rooms: TwoRooms, run_cli, tmp_path: Path):
     _error(*run_cli("map", "build", two_rooms.yaml, "--world", two_rooms.png, "--out", tmp_path / "o"),
            str(two_rooms.png))
 
 
-@pytest.mark.xfail(reason="BUG: the world file's 'resolution' (DESIGN.md: for a map that is an image without "
-                          "YAML) is parsed by world.py but used nowhere: cli.py _map_build and "
-                          "build_semantic_map build the PNG at the default 0.05 m/px", strict=True,
-                   raises=AssertionError)
 def test_build_world_resolution_for_bare_image(two_rooms: TwoRooms, run_cli, tmp_path: Path):
     t = two_rooms
     # At 0.1 m/px the room centres are twice as far from the origin as at 0.05 m/px.

@@ -288,9 +288,6 @@ def test_yaml_bad_values(tmp_path: Path):
     _raises(lambda: MetricMap.load(p), path=p, field="imagee")
 
 
-@pytest.mark.xfail(reason="BUG: metric.py MetricMap._from_yaml checks the origin's types but not that its "
-                          "values are finite: origin [.nan, 0, 0] is accepted", strict=True,
-                   raises=pytest.fail.Exception)
 def test_yaml_origin_not_finite(tmp_path: Path):
     p = _yaml_map(tmp_path, "image: img.png\nresolution: 0.05\norigin: [.nan, 0, 0]\n")
     _raises(lambda: MetricMap.load(p), path=p, field="origin")
@@ -431,9 +428,6 @@ def test_malformed_json(built_two_rooms, tmp_path: Path):
     _raises(lambda: SemanticGridMap.load(tmp_path / "missing_dir"), path=tmp_path / "missing_dir")
 
 
-@pytest.mark.xfail(reason="BUG: semantic.py SemanticGridMap.from_dict calls d.get() on whatever the JSON "
-                          "holds: a JSON list or null raises AttributeError, not KnowbotError", strict=True,
-                   raises=AttributeError)
 @pytest.mark.parametrize("text", ["[1, 2]", "null", "42"])
 def test_json_not_an_object(tmp_path: Path, text: str):
     p = tmp_path / "semantic_map.json"
@@ -441,9 +435,6 @@ def test_json_not_an_object(tmp_path: Path, text: str):
     _raises(lambda: SemanticGridMap.load(p), path=p)
 
 
-@pytest.mark.xfail(reason="BUG: semantic.py SemanticGridMap.from_dict catches KeyError/TypeError/ValueError "
-                          "only: graph.area_node as a list raises AttributeError", strict=True,
-                   raises=AttributeError)
 def test_json_area_node_not_a_mapping(built_two_rooms, tmp_path: Path):
     _, _, out = built_two_rooms
     d = json.loads((out / "semantic_map.json").read_text())
@@ -453,27 +444,18 @@ def test_json_area_node_not_a_mapping(built_two_rooms, tmp_path: Path):
     _raises(lambda: SemanticGridMap.load(p), path=p)
 
 
-@pytest.mark.xfail(reason="BUG: semantic.py SemanticGridMap.load catches OSError and JSONDecodeError; a file "
-                          "that is not UTF-8 raises UnicodeDecodeError", strict=True,
-                   raises=UnicodeDecodeError)
 def test_json_not_text(tmp_path: Path):
     p = tmp_path / "semantic_map.json"
     p.write_bytes(b"\x89PNG\r\n\x1a\n\xff\xfe\x00binary")
     _raises(lambda: SemanticGridMap.load(p), path=p)
 
 
-@pytest.mark.xfail(reason="BUG: metric.py MetricMap._from_yaml catches OSError and YAMLError; a .yaml that is "
-                          "not UTF-8 raises UnicodeDecodeError", strict=True,
-                   raises=UnicodeDecodeError)
 def test_yaml_not_text(tmp_path: Path):
     p = tmp_path / "m.yaml"
     p.write_bytes(b"\x89PNG\r\n\x1a\n\xff\xfe\x00binary")
     _raises(lambda: MetricMap.load(p), path=p)
 
 
-@pytest.mark.xfail(reason="BUG: semantic.py SemanticGridMap.save only guards mkdir: an OSError while writing "
-                          "a file (here semantic_map.json is a folder) escapes as IsADirectoryError", strict=True,
-                   raises=OSError)
 def test_save_into_unwritable_target(built_two_rooms, tmp_path: Path):
     _, sgm, _ = built_two_rooms
     (tmp_path / "semantic_map.json").mkdir()
@@ -562,9 +544,6 @@ def test_prolog_atom_escapes_everything(swipl: str, tmp_path: Path):
     assert got == {k: [ord(c) for c in s] for k, s in enumerate(texts)}
 
 
-@pytest.mark.xfail(reason="BUG: prolog.py world_facts writes no ':- encoding(utf8).' and semantic.py save "
-                          "writes world.pl in the locale's encoding: under LANG=C SWI-Prolog misreads "
-                          "non-ASCII labels", strict=True, raises=AssertionError)
 def test_world_pl_non_ascii_label_any_locale(two_rooms: TwoRooms, swipl: str, tmp_path: Path):
     t = two_rooms
     label = "caffè-日本"

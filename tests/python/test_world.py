@@ -87,6 +87,8 @@ def test_world_from_dict_base(two_rooms: TwoRooms):
     w = World.from_dict({"map": two_rooms.yaml.name, "resolution": 0.05}, base=two_rooms.folder)
     assert w.path is None and w.map == two_rooms.yaml and w.resolution == 0.05
     assert w.rooms == [] and w.doors == [] and w.objects == [] and w.robot_pose is None
+    w = World.from_dict({"map": str(two_rooms.yaml)}, base=Path("/nonexistent"))  # absolute map paths stay
+    assert w.map == two_rooms.yaml
 
 
 # ---- errors found when reading ----------------------------------------------------------------------
@@ -153,9 +155,6 @@ def test_world_theta_and_theta_deg_both_given(two_rooms: TwoRooms):
                 "objects[0].pose")
 
 
-@pytest.mark.xfail(reason="BUG: world.py World.from_dict (robot): with pose [x, y, theta] and theta_deg the "
-                          "theta_deg is silently ignored (objects reject the same input)", strict=True,
-                   raises=pytest.fail.Exception)
 def test_world_robot_pose_theta_and_theta_deg(two_rooms: TwoRooms):
     t = two_rooms
     _load_error(t, t.world(robot={"pose": [t.kitchen[0], t.kitchen[1], 0.0], "theta_deg": 90}), "robot.pose")
@@ -198,9 +197,6 @@ def test_world_file_missing(tmp_path: Path):
     assert str(p) in str(ei.value)
 
 
-@pytest.mark.xfail(reason="BUG: world.py World.load catches OSError only: a world file that is not UTF-8 "
-                          "(e.g. a PNG given as --world) raises UnicodeDecodeError", strict=True,
-                   raises=UnicodeDecodeError)
 def test_world_file_not_text(two_rooms: TwoRooms):
     with pytest.raises(KnowbotError) as ei:
         World.load(two_rooms.png)
@@ -397,9 +393,13 @@ def test_rotated_origin(tmp_path: Path):
     y = tmp_path / "rot.yaml"
     y.write_text(f"image: {t.png.name}\nresolution: 0.05\norigin: [1.0, -2.0, 0.5]\n")
     m = MetricMap.load(y)
-    k = m.to_world(*(c / RES for c in (t.kitchen[0], t.height * RES - t.kitchen[1])))
-    o = m.to_world(*(c / RES for c in (t.office[0], t.height * RES - t.office[1])))
-    d = m.to_world(*(c / RES for c in (t.door[0], t.height * RES - t.door[1])))
+
+    def rotated(xy: tuple[float, float]) -> tuple[float, float]:  # the same pixel, in the rotated map's frame
+        return m.to_world(xy[0] / RES, t.height - xy[1] / RES)
+
+    k, o, d = rotated(t.kitchen), rotated(t.office), rotated(t.door)
+    assert math.dist(k, o) == pytest.approx(math.dist(t.kitchen, t.office))
+    assert k != pytest.approx(t.kitchen, abs=0.5)
     w = World.from_dict({"map": y.name, "rooms": [{"label": "kitchen", "at": list(k)}, {"label": "office", "at": list(o)}],
                          "doors": [{"label": "door1", "at": list(d), "theta": 0.5, "width": 0.8}]}, base=tmp_path)
     sgm = build_semantic_map(m, w)
@@ -410,10 +410,6 @@ def test_rotated_origin(tmp_path: Path):
     assert r is not None and "cross_door" in r.behaviours
 
 
-@pytest.mark.xfail(reason="BUG: semantic.py _assemble names areas by the area label under each tag's point; "
-                          "the core assigns the second tag its own area (areas[k]['tag'] == 1), but that "
-                          "point lies in the first tag's marker, so the area is called 'area2', untagged, "
-                          "and the label 'pantry' is lost", strict=True, raises=AssertionError)
 def test_every_tag_names_its_area(two_rooms: TwoRooms):
     t = two_rooms
     pantry = [t.kitchen[0] + 1.0, t.kitchen[1] + 1.0]
@@ -424,9 +420,6 @@ def test_every_tag_names_its_area(two_rooms: TwoRooms):
     assert all(a.tagged for a in sgm.areas if a.label in ("kitchen", "pantry"))
 
 
-@pytest.mark.xfail(reason="BUG: cpp/gridmap/walls.cpp detectWalls: on this axis-aligned map (186 x 104 px) the "
-                          "grid angle is -0.5 deg (one Hough step), not 0; the C++ test's 240 x 160 map gets "
-                          "-0.24 deg", strict=True, raises=AssertionError)
 def test_axis_aligned_walls_give_an_axis_aligned_grid(two_rooms_ro: TwoRooms):
     sgm = build_semantic_map(MetricMap.load(two_rooms_ro.yaml))
     assert abs(sgm.theta) < 0.005  # rad; tests/cpp uses the same tolerance
