@@ -116,7 +116,8 @@ def _map_build(args: argparse.Namespace) -> int:
         f"pixels         {s['pixels']:,} ({m.width} x {m.height} at {m.resolution} m/px)",
         f"classification {cl['mode']}: free {cl['free']:,}, occupied {cl['occupied']:,}, unknown {cl['unknown']:,}"
         + (f" (free grey {cl['free_value']}, unknown grey {cl['unknown_value']})" if cl["mode"] == "auto" else ""),
-        f"walls          {s['wall_lines']} lines, grid at {s['grid_theta_deg']} deg, "
+        f"walls          {s['wall_lines']} lines, grid at {s['grid_theta_deg']} deg "
+        f"(wall directions {', '.join(f'{d:g}' for d in s['wall_directions_deg'])} deg), "
         f"x_min {s['x_min_m']} m, y_min {s['y_min_m']} m",
         f"cells          {s['cells']:,} ({s['pixels_per_cell']} pixels per cell), {s['connect']:,} connected pairs",
         f"areas          {s['areas']}" + (" (automatic)" if args.auto or world is None or not world.rooms else " (from room tags)"),

@@ -146,7 +146,7 @@ class MetricMap:
         if self._states is None:
             try:
                 self._states, self._report = _core.gridmap.classify(self.image, self.classify_params())
-            except ValueError as e:
+            except (ValueError, RuntimeError) as e:
                 raise KnowbotError(str(e), path=self.source) from None
 
     @property
@@ -197,7 +197,7 @@ class MetricMap:
 def _read_image(path: Path) -> np.ndarray:
     try:
         img, _info = _core.gridmap.read_gray_image(str(path))
-    except ValueError as e:
+    except (ValueError, RuntimeError) as e:
         msg = str(e)
         prefix = f"{path}: "
         raise KnowbotError(msg[len(prefix):] if msg.startswith(prefix) else msg, path=str(path)) from None

@@ -234,7 +234,9 @@ class SemanticGridMap:
                 "pixels_per_cell": round(self.width * self.height / max(1, len(self.cells)), 2),
                 "areas": len(self.areas), "nodes": len(self.graph.nodes), "edges": len(self.graph.edges),
                 "connect": len(self.connect), "objects": len(self.objects),
-                "wall_lines": len(self.walls), "grid_theta_deg": round(math.degrees(self.theta), 3),
+                "wall_lines": len(self.walls), "grid_theta_deg": round(-math.degrees(self.theta), 3),  # map frame (y up)
+                # Hough angles are the lines' normals in the pixel frame (rows down): the walls run at -(a + 90 deg).
+                "wall_directions_deg": [round(-math.degrees(a + math.pi / 2) % 180.0, 2) for a in self.wall_directions],
                 "x_min_m": round(self.x_min * self.resolution, 4), "y_min_m": round(self.y_min * self.resolution, 4),
                 "classification": self.classification, "seconds": self.seconds}
 
@@ -358,7 +360,7 @@ def build_semantic_map(metric_map: MetricMap, world: World | None = None, *, aut
     try:
         r = _core.gridmap.build(metric_map.image, metric_map.frame(), tags, doors, objs, automatic,
                                 core_params, progress)
-    except ValueError as e:
+    except (ValueError, RuntimeError) as e:  # the core's errors: invalid input (ValueError) or OpenCV
         msg = str(e)
         if msg.startswith("room tag "):
             k = int(msg.split()[2])
