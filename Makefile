@@ -11,6 +11,7 @@ BUILD  := build/py
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 SOURCES := $(shell find cpp bindings -type f 2>/dev/null) CMakeLists.txt pyproject.toml
 DEMO_MAP ?= ../shared/data/maps/thesis/dis-B1-2011-09-27.yaml
+DEMO_WORLD ?= examples/dis-B1_world.yaml
 DEMO_OUT ?= out/demo
 
 .PHONY: help deps venv build demo test bench clean
@@ -44,7 +45,7 @@ $(VENV)/.built: $(SOURCES) | $(PY)
 build: venv $(VENV)/.built
 
 demo: build
-	$(VENV)/bin/knowbot map build $(DEMO_MAP) --out $(DEMO_OUT)
+	$(VENV)/bin/knowbot map build $(DEMO_MAP) --world $(DEMO_WORLD) --out $(DEMO_OUT)
 	@echo "demo outputs in $(DEMO_OUT)/ (semantic_map.png is the picture)"
 
 test: build

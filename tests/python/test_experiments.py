@@ -103,3 +103,12 @@ def test_experiments_cli(capsys):
     assert "rooms" in names
     assert main(["experiments", "run", "nope"]) == 2
     assert "no experiment" in capsys.readouterr().err
+
+
+def test_demo_world_builds():
+    need("maps/thesis/dis-B1-2011-09-27.yaml")
+    world = World.load(Path(__file__).resolve().parents[2] / "examples" / "dis-B1_world.yaml")
+    m = MetricMap.load(world.map)
+    sgm = build_semantic_map(m, world)
+    assert [a.label for a in sgm.areas] == [r.label for r in world.rooms]
+    assert all(o.cells and o.area for o in sgm.objects)
