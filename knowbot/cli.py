@@ -3,6 +3,7 @@ is reported on stderr with exit status 2."""
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import sys
 from pathlib import Path
@@ -10,6 +11,10 @@ from typing import Any, Sequence
 
 from knowbot import __version__
 from knowbot.errors import KnowbotError
+
+# Modules whose ``cli.register`` adds commands (one line each; keep the order of ``knowbot --help``).
+COMMAND_MODULES: tuple[str, ...] = (
+)
 
 
 class _Parser(argparse.ArgumentParser):
@@ -43,6 +48,9 @@ def _parser() -> argparse.ArgumentParser:
     r.add_argument("start", type=float, nargs=2, metavar="start", help="X Y of the start, metres")
     r.add_argument("goal", type=float, nargs=2, metavar="goal", help="X Y of the goal, metres")
     r.add_argument("--json", action="store_true")
+    b.set_defaults(func=_map_build)
+    r.set_defaults(func=_map_route)
+    mp.set_defaults(func=lambda a: _help(mp))
 
     ex = sub.add_parser("experiments", help="regenerate the thesis's tables next to our figures")
     esub = ex.add_subparsers(dest="exp_command", metavar="SUBCOMMAND", parser_class=_Parser)
@@ -53,25 +61,31 @@ def _parser() -> argparse.ArgumentParser:
     er.add_argument("--json", action="store_true", help="print the result as one JSON document")
     er.add_argument("--out", help="folder for plots and the JSON result")
     er.add_argument("--data", help="the shared data folder (default ../shared/data)")
+    el.set_defaults(func=_experiments)
+    er.set_defaults(func=_experiments)
+    ex.set_defaults(func=lambda a: _help(ex))
+
+    # Each module with commands of its own registers them: knowbot/<module>/cli.py has
+    # ``register(sub, parser_class)``, which adds its parsers and sets ``func`` on each.
+    for module in COMMAND_MODULES:
+        importlib.import_module(f"knowbot.{module}.cli").register(sub, _Parser)
     return p
+
+
+def _help(parser: argparse.ArgumentParser) -> int:
+    parser.print_help()
+    return 0
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     parser = _parser()
     args = parser.parse_args(argv)
     try:
-        if args.command == "map" and args.map_command == "build":
-            return _map_build(args)
-        if args.command == "map" and args.map_command == "route":
-            return _map_route(args)
-        if args.command == "experiments" and args.exp_command in ("list", "run"):
-            return _experiments(args)
-        if args.command == "map":
-            parser.parse_args(["map", "--help"])
-        if args.command == "experiments":
-            parser.parse_args(["experiments", "--help"])
-        parser.print_help()
-        return 0
+        func = getattr(args, "func", None)
+        if func is None:
+            parser.print_help()
+            return 0
+        return int(func(args))
     except KnowbotError as e:
         print(f"knowbot: error: {e}", file=sys.stderr)
         return 2
@@ -80,7 +94,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 130
 
 
-def _emit(doc: Any, as_json: bool, text: str) -> None:
+def emit(doc: Any, as_json: bool, text: str) -> None:
     if as_json:
         json.dump(doc, sys.stdout, indent=2, default=str)
         sys.stdout.write("\n")
@@ -126,7 +140,7 @@ def _map_build(args: argparse.Namespace) -> int:
         "seconds        " + ", ".join(f"{k} {v:.3f}" for k, v in s["seconds"].items()),
         "outputs        " + ", ".join(str(p) for p in paths.values()),
     ]
-    _emit(s, args.json, "\n".join(lines))
+    emit(s, args.json, "\n".join(lines))
     return 0
 
 
@@ -145,14 +159,14 @@ def _map_route(args: argparse.Namespace) -> int:
     route = sgm.route(cells[0], cells[1])
     if route is None:
         doc = {"start_cell": cells[0], "goal_cell": cells[1], "route": None}
-        _emit(doc, args.json, "no route: the two areas are not connected")
+        emit(doc, args.json, "no route: the two areas are not connected")
         return 1
     nodes = [sgm.graph.nodes[n] for n in route.nodes]
     doc = {"start_cell": cells[0], "goal_cell": cells[1], "length_m": route.length,
            "nodes": [{"id": n.id, "name": n.name, "kind": n.kind, "x": n.x, "y": n.y} for n in nodes],
            "behaviours": route.behaviours}
     text = " -> ".join(f"{n.name}" for n in nodes) + f"  ({route.length:.2f} m)"
-    _emit(doc, args.json, text)
+    emit(doc, args.json, text)
     return 0
 
 
@@ -161,10 +175,10 @@ def _experiments(args: argparse.Namespace) -> int:
 
     if args.exp_command == "list":
         items = [{"name": e.name, "title": e.title} for e in experiments.REGISTRY.values()]
-        _emit(items, args.json, "\n".join(f"{e['name']:12s} {e['title']}" for e in items))
+        emit(items, args.json, "\n".join(f"{e['name']:12s} {e['title']}" for e in items))
         return 0
     result = experiments.run(args.name, data=args.data, out=args.out)
-    _emit(result.to_dict(), args.json, result.text())
+    emit(result.to_dict(), args.json, result.text())
     return 0
 
 
