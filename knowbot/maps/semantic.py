@@ -205,10 +205,37 @@ class SemanticGridMap:
         j = int(np.searchsorted(self.vs, v, side="right")) - 1
         if not (0 <= i < len(self.us) - 1 and 0 <= j < len(self.vs) - 1):
             return None
-        for c in self.cells:  # cells are few thousand; keep this simple
-            if c.i == i and c.j == j:
-                return c.id
-        return None
+        index = self.__dict__.get("_ij_index")
+        if index is None:
+            index = {(c.i, c.j): c.id for c in self.cells}
+            self.__dict__["_ij_index"] = index
+        return index.get((i, j))
+
+    def footprint_cells(self, x: float, y: float, theta: float, width: float, depth: float,
+                        min_fraction: float | None = None) -> list[int]:
+        """The cells an object's footprint covers (centre x, y; front normal theta; width along the
+        front, depth along theta), as in the build: a cell holds the object when it holds
+        ``min_fraction`` of the footprint (default MapParams.min_overlap_fraction), and the cell of
+        the centre always does. The footprint is sampled on a 9 x 9 grid."""
+        frac = MapParams().min_overlap_fraction if min_fraction is None else min_fraction
+        centre = self.cell_at(x, y)
+        counts: dict[int, int] = {}
+        n = 0
+        if width > 0 and depth > 0:
+            ct, st = math.cos(theta), math.sin(theta)
+            for a in np.linspace(-0.5, 0.5, 9):
+                for b in np.linspace(-0.5, 0.5, 9):
+                    # along theta (depth) and across it (width)
+                    px = x + b * depth * ct - a * width * st
+                    py = y + b * depth * st + a * width * ct
+                    c = self.cell_at(px, py)
+                    n += 1
+                    if c is not None:
+                        counts[c] = counts.get(c, 0) + 1
+        out = {c for c, k in counts.items() if k >= frac * n}
+        if centre is not None:
+            out.add(centre)
+        return sorted(out)
 
     def area(self, label_or_id: str | int) -> Area:
         for a in self.areas:

@@ -1,0 +1,9 @@
+"""The spatial knowledge base in SWI-Prolog (``prolog/``), reached through one engine thread.
+
+Public API: :class:`KnowledgeBase`, :class:`SpatialParams`, :class:`Grounding`,
+:class:`MemorizeResult`, :func:`tokens`.
+"""
+from knowbot.kb.knowledge_base import (DEFAULT_DOMAIN, Grounding, KnowledgeBase, MemorizeResult,
+                                       SpatialParams, tokens)
+
+__all__ = ["DEFAULT_DOMAIN", "Grounding", "KnowledgeBase", "MemorizeResult", "SpatialParams", "tokens"]
