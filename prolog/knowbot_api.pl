@@ -95,6 +95,8 @@ dispatch(instances, Req, Docs) :-
     ;   atom_string(C, Req.concept), concept_instances(KB, C, Ls) ),
     maplist(instance_doc(KB), Ls, Docs).
 dispatch(dump, Req, D) :- kb(Req, KB), dump_world(KB, D).
+dispatch(clear_instances, Req, true) :-
+    kb(Req, KB), dump_world(KB, D), restore_world(KB, D.put(instances, [])).
 dispatch(restore, Req, true) :- kb(Req, KB), restore_world(KB, Req.world).
 dispatch(set_robot, Req, true) :-
     kb(Req, KB), Req.pose = [X, Y, T],

@@ -49,13 +49,24 @@ best_parse(KB, Tokens, S, Len, Best0, Best) :-
     best_parse(KB, Tokens1, S1, Len, Best1, Best).
 
 np(KB, np(Q, Mods, Head, Rel)) -->
-    det(Q), mods(KB, Mods0, Sup), head(KB, Head), rel_part(KB, Sup, Rel0),
-    { Mods = Mods0, Rel = Rel0 }.
+    det(Q), mods(KB, Mods, Sup), head(KB, Head0), compound(KB, Head0, Head, Area),
+    rel_part(KB, Sup, Rel0),
+    { Area == none -> Rel = Rel0
+    ; Rel0 == none -> Rel = rel(in, np(the, [], Area, none))
+    ; Rel = Rel0 }.
+
+%   "the kitchen fridge" is the fridge in the kitchen: an area name before an object name.
+compound(KB, Area, Head, Area) --> { area_head(KB, Area) }, head(KB, Head), { \+ area_head(KB, Head) }.
+compound(_, Head, Head, none) --> [].
+
+area_head(KB, labels(Ls)) :- forall(member(L, Ls), ( KB:inst(L, C), top_class(KB, C, 'Area') )).
+area_head(KB, concepts(Cs)) :- forall(member(C, Cs), top_class(KB, C, 'Area')).
 
 det(any) --> [any].
 det(any) --> [a].
 det(any) --> [an].
 det(any) --> [some].
+det(any) --> [one].
 det(the) --> [the].
 det(the) --> [this].
 det(the) --> [that].
@@ -116,9 +127,19 @@ label_phrase(KB, Ls, [F|Ts], Rest) :-
 concept_phrase(KB, Cs, Ts, Rest) :- lex_match(KB, Ts, Cs, Rest).
 
 rel_part(KB, none, Rel) --> filler, rel_phrase(R), !, np(KB, Ref), { Rel = rel(R, Ref) }.
+rel_part(_, none, rel(R, robot)) --> filler, robot_direction(R), !.
 rel_part(_, none, none) --> [].
 rel_part(KB, S, rel(S, Ref)) --> { S \== none }, filler, ( [to] ; [from] ), !, np(KB, Ref).
 rel_part(_, S, rel(S, robot)) --> { S \== none }, [].
+
+robot_direction(R) --> ( [on] ; [to] ; [at] ), ( [your] ; [the] ), side(R), opt_side.
+robot_direction(front) --> [in, front, of, you].
+robot_direction(behind) --> [behind, you].
+side(left) --> [left].
+side(right) --> [right].
+opt_side --> [side], !.
+opt_side --> [hand, side], !.
+opt_side --> [].
 
 filler --> [that, is], !.
 filler --> [which, is], !.
@@ -196,6 +217,8 @@ rel_phrase([into], in).
 rel_phrase([in], in).
 rel_phrase([at], in).
 rel_phrase([on], on).
+rel_phrase([of], in).
+rel_phrase([from], in).
 rel_phrase([above], on).
 rel_phrase([over], on).
 rel_phrase([under], under).
@@ -225,6 +248,16 @@ ground(KB, NP, Opts, Result) :-
 
 robot_xy(_, Opts, X, Y) :- Opts.robot = [X, Y|_], !.
 robot_xy(KB, _, X, Y) :- KB:robot(X, Y, _).
+robot_theta(_, Opts, T) :- Opts.robot = [_, _, T], !.
+robot_theta(KB, _, T) :- KB:robot(_, _, T), !.
+robot_theta(_, _, 0.0).
+
+%   The robot's own left is theta + pi/2 (its intrinsic frame).
+robot_relative(KB, O, Dir, RX, RY, RT, L) :-
+    direction_offset(Dir, Off0), Off is -Off0,
+    KB:centroid(L, LX, LY), DX is LX - RX, DY is LY - RY,
+    D is sqrt(DX*DX + DY*DY), D > 1.0e-9,
+    Phi is atan2(DY, DX) - (RT + Off), angle_diff(Phi, A), abs(A) =< O.cone.
 
 closest(KB, X, Y, Ls, Best) :- superlative_to_point(KB, nearest, X, Y, Ls, [Best]).
 
@@ -237,7 +270,10 @@ eval(KB, Opts, np(_, Mods, Head, Rel), Cands, Info) :-
     ->  RelName = R, RefLs = [robot],
         (   robot_xy(KB, Opts, RX, RY) -> true
         ;   kb_error("\"nearest\" without a reference needs the robot's position", robot) ),
-        (   Opts.qsr == true -> superlative_to_point(KB, R, RX, RY, C1, Cands) ; Cands = C1 ),
+        (   Opts.qsr \== true -> Cands = C1
+        ;   superlative(_, R) -> superlative_to_point(KB, R, RX, RY, C1, Cands)
+        ;   robot_theta(KB, Opts, RT),
+            include([L]>>robot_relative(KB, Opts, R, RX, RY, RT, L), C1, Cands) ),
         Unknown2 = []
     ;   Rel = rel(R, RefNP),
         eval(KB, Opts.put(among, null), RefNP, Refs0, RefInfo),
@@ -331,18 +367,38 @@ holds(KB, O, far, L, Ref) :- dist(KB, L, Ref, D), D >= O.t_near.
 holds(KB, O, not_next_to, L, Ref) :- dist(KB, L, Ref, D), D >= O.t_next.
 holds(KB, O, Dir, L, Ref) :-
     direction_offset(Dir, Off), !,
-    KB:pose(Ref, _, _, Theta), number(Theta),
     KB:centroid(L, LX, LY), KB:centroid(Ref, RX, RY),
+    front(KB, O, Ref, RX, RY, Theta),
+    (   Theta == none
+    ->  holds(KB, O, near, L, Ref)      % no front and no viewer: the weaker reading
+    ;   direction_holds(O, Off, Theta, LX, LY, RX, RY) ).
+
+holds(KB, O, in, L, Ref) :-
+    (   KB:inst(Ref, C), top_class(KB, C, 'Area')
+    ->  (   KB:inst_area(L, Ref) -> true
+        ;   KB:inst_area(L, _) -> fail
+        ;   \+ KB:occ(L, _), nearest_area(KB, L, Ref) -> true     % no map: the nearest area
+        ;   co_located(KB, O, L, Ref) )
+    ;   co_located(KB, O, L, Ref) ).
+holds(KB, O, on, L, Ref) :- co_located(KB, O, L, Ref).
+holds(KB, O, under, L, Ref) :- co_located(KB, O, L, Ref).
+
+nearest_area(KB, L, A) :-
+    KB:centroid(L, X, Y),
+    findall(D-A1, ( KB:inst(A1, C), top_class(KB, C, 'Area'), A1 \== L, KB:centroid(A1, AX, AY),
+                    D is (AX-X)**2 + (AY-Y)**2 ), Ps),
+    keysort(Ps, [_-A|_]).
+
+%   The reference's intrinsic front; without one, the side facing the robot (a deictic frame).
+front(KB, _, Ref, _, _, T) :- KB:pose(Ref, _, _, T), number(T), !.
+front(KB, O, _, RX, RY, T) :- robot_xy(KB, O, VX, VY), !, T is atan2(VY - RY, VX - RX).
+front(_, _, _, _, _, none).
+
+direction_holds(O, Off, Theta, LX, LY, RX, RY) :-
     DX is LX - RX, DY is LY - RY, D is sqrt(DX*DX + DY*DY),
     D > 1.0e-9, D < O.t_direction,
     Phi is atan2(DY, DX) - (Theta + Off),
     angle_diff(Phi, A), abs(A) =< O.cone.
-holds(KB, O, in, L, Ref) :-
-    (   KB:inst(Ref, C), top_class(KB, C, 'Area')
-    ->  ( KB:inst_area(L, Ref) -> true ; \+ KB:inst_area(L, _), co_located(KB, O, L, Ref) )
-    ;   co_located(KB, O, L, Ref) ).
-holds(KB, O, on, L, Ref) :- co_located(KB, O, L, Ref).
-holds(KB, O, under, L, Ref) :- co_located(KB, O, L, Ref).
 
 co_located(KB, _, L, Ref) :- KB:occ(L, C), KB:occ(Ref, C), !.
 co_located(KB, O, L, Ref) :- dist(KB, L, Ref, D), D < O.t_next.

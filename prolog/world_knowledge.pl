@@ -25,7 +25,7 @@ bucket_size(3.0).
 
 world_declare(KB) :-
     forall(member(P, [inst/2, cinst/2, generated/1, pose/4, centroid/3, prop/3, occ/2, cell_inst/2,
-                      inst_area/2, label_lex/3, bucket/3, robot/3, seq/2, param/2,
+                      inst_area/2, label_lex/3, inst_word/2, bucket/3, robot/3, seq/2, param/2,
                       map_cell/5, map_cell_area/2, map_area/3, map_connect/2, map_node/5,
                       map_node_area/2, map_edge/4, map_info/2, map_door/6]),
            dynamic(KB:P)).
@@ -121,7 +121,15 @@ assert_instance(KB, Label, C, Spec) :-
     (   KB:inst_area(Label, _) -> true
     ;   get_dict(area, Spec, Area), atom(Area), Area \== null -> assertz(KB:inst_area(Label, Area))
     ;   true ),
-    label_words(KB, Label).
+    label_words(KB, Label),
+    (   get_dict(words, Spec, Words), is_list(Words)
+    ->  forall(member(W, Words), ( assertz(KB:inst_word(Label, W)), add_label_word(KB, W, Label) ))
+    ;   true ).
+
+add_label_word(KB, W, Label) :-
+    text_tokens(W, [F|R]), !,
+    ( KB:label_lex(F, R, Label) -> true ; assertz(KB:label_lex(F, R, Label)) ).
+add_label_word(_, _, _).
 
 %   The centroid of the instance's cells (thesis: centroid(C_Loc)), or its position without cells;
 %   its area: the area most of its cells belong to, else the area of the cell under its centre.
@@ -162,7 +170,7 @@ retract_instance(KB, Label) :-
     retractall(KB:prop(Label, _, _)), retractall(KB:generated(Label)),
     forall(retract(KB:occ(Label, Cell)), retractall(KB:cell_inst(Cell, Label))),
     retractall(KB:inst_area(Label, _)), retractall(KB:label_lex(_, _, Label)),
-    retractall(KB:bucket(_, _, Label)).
+    retractall(KB:bucket(_, _, Label)), retractall(KB:inst_word(Label, _)).
 
 %!  forget(+KB, +Label) is det.
 forget(KB, Label) :-
@@ -194,8 +202,9 @@ instance_doc(KB, Label, D) :-
     findall(K-V, KB:prop(Label, K, V), KVs), dict_pairs(Props, _, KVs),
     ( KB:inst_area(Label, A) -> true ; A = null ),
     ( KB:generated(Label) -> G = true ; G = false ),
+    findall(W, KB:inst_word(Label, W), Words),
     D = _{label: Label, concept: C, x: X, y: Y, theta: T, centroid: [GX, GY], cells: Cells,
-          props: Props, area: A, generated: G}.
+          props: Props, area: A, generated: G, words: Words}.
 
 dump_world(KB, D) :-
     findall(I, ( KB:inst(L, _), instance_doc(KB, L, I) ), Is),

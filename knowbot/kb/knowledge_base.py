@@ -298,6 +298,23 @@ class KnowledgeBase:
         if world.robot_pose is not None:
             self.set_robot(*world.robot_pose)
 
+    def add_instance(self, label: str, concept: str, *, x: float, y: float, theta: float | None = None,
+                     props: dict[str, Any] | None = None, words: Sequence[str] = ()) -> str:
+        """Adds an instance as it is, without the checks of :meth:`memorize` (a known world: a file, a
+        data set). ``words``: names of this instance the user may say ("telly", "daniele")."""
+        p = dict(props or {})
+        _check_props(p)
+        concept = self.resolve_concept(concept)
+        theta = None if theta is None else _num(theta, "theta")
+        x, y = _num(x, "x"), _num(y, "y")
+        spec = {"label": _label(label), "concept": concept, "x": x, "y": y, "theta": theta,
+                "cells": self._point_cells(x, y), "props": p, "words": [_text(w, "words") for w in words]}
+        return self._call("add_instances", specs=[spec])[0]
+
+    def clear_instances(self) -> None:
+        """Forgets every instance (the semantic map's areas too); the map and the domain stay."""
+        self._call("clear_instances")
+
     def set_robot(self, x: float, y: float, theta: float = 0.0) -> None:
         """The robot's pose, used by "any" and "the nearest" without a reference."""
         self._call("set_robot", pose=[_num(x, "x"), _num(y, "y"), _num(theta, "theta")])
@@ -441,8 +458,9 @@ class KnowledgeBase:
             return
         r = self._call("parse", tokens=rest)
         if r is not None and r["span"][0] > 0 and r["span"][1] == len(rest):
-            words = " ".join(rest[: r["span"][0]])
-            if not _GOAL_WORDS.intersection(rest[: r["span"][0]]):
+            between = rest[: r["span"][0]]
+            words = " ".join(between)
+            if any(w not in _GOAL_WORDS for w in between):
                 raise KnowbotError(f"unknown spatial relation {words!r} in {text!r} (known: "
                                    + ", ".join(self.relations()) + ")", field="relation")
 
@@ -527,7 +545,11 @@ class KnowledgeBase:
 
 
 # ---- helpers -------------------------------------------------------------------------------------------
-_GOAL_WORDS = {"and", "then", "to", "bring", "take", "go", "put", "with", "for", "give", "from"}
+# words that may join two noun phrases of one command ("bring the cup to the kitchen")
+_GOAL_WORDS = {"and", "then", "to", "bring", "take", "go", "put", "with", "for", "give", "from", "please",
+               "it", "them", "me", "us", "here", "there", "back", "up", "down", "out", "off", "away", "into",
+               "onto", "the", "a", "an", "this", "that", "my", "your", "of", "place", "leave", "carry",
+               "move", "inside", "towards", "toward", "over", "through", "past", "along", "across"}
 
 
 def _text(v: Any, fieldname: str) -> str:
