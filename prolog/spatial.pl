@@ -18,6 +18,7 @@
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
+:- use_module(library(assoc)).
 :- use_module(domain).
 :- use_module(world_knowledge).
 
@@ -262,8 +263,11 @@ robot_relative(KB, O, Dir, RX, RY, RT, L) :-
 closest(KB, X, Y, Ls, Best) :- superlative_to_point(KB, nearest, X, Y, Ls, [Best]).
 
 eval(KB, Opts, np(_, Mods, Head, Rel), Cands, Info) :-
-    head_cands(KB, Opts, Head, C0, Concepts),
+    head_cands(KB, Opts, Head, C0, Concepts, Basis0),
     mods_filter(KB, Mods, C0, C1, Unknown),
+    (   Basis0 == none -> Basis = none
+    ;   Mods == [], \+ is_list(Opts.among) -> Basis = exact(Basis0)
+    ;   Basis = filtered(Basis0) ),
     (   Rel == none
     ->  Cands = C1, RelName = null, RefLs = null, Unknown2 = []
     ;   Rel = rel(R, robot)
@@ -280,21 +284,23 @@ eval(KB, Opts, np(_, Mods, Head, Rel), Cands, Info) :-
         sort(Refs0, Refs),
         RelName = R, RefLs = Refs,
         Unknown2 = RefInfo.unknown_words,
-        (   Opts.qsr == true -> apply_rel(KB, Opts, R, C1, Refs, Cands) ; Cands = C1 ) ),
+        (   Opts.qsr == true -> apply_rel(KB, Opts, R, Basis, C1, Refs, Cands) ; Cands = C1 ) ),
     append(Unknown, Unknown2, Unk),
     Info = _{concepts: Concepts, relation: RelName, reference: RefLs, unknown_words: Unk}.
 
-head_cands(_, Opts, one, Cands, []) :- !,
+%   The candidates of a head, the concepts it names, and the Basis: the concepts whose instances
+%   (with their descendants') the candidates are drawn from, or none.
+head_cands(_, Opts, one, Cands, [], none) :- !,
     (   is_list(Opts.among) -> maplist([S, A]>>atom_string(A, S), Opts.among, Cands)
     ;   kb_error("\"the one\" needs the candidates of the previous question", description) ).
-head_cands(KB, _, labels(Ls), Ls, Cs) :- !,
+head_cands(KB, _, labels(Ls), Ls, Cs, none) :- !,
     findall(C, ( member(L, Ls), KB:inst(L, C) ), Cs0), sort(Cs0, Cs).
-head_cands(KB, Opts, concepts(Cs), Cands, Cs) :-
+head_cands(KB, Opts, concepts(Cs), Cands, Cs, Basis) :-
     findall(L, ( member(C, Cs), concept_instances(KB, C, Ls), member(L, Ls) ), L0),
     (   L0 == []     % "book cabinet" finds a cabinet: the nearest non-abstract ancestor
-    ->  findall(L, ( member(C, Cs), generic_fallback(KB, C, A), concept_instances(KB, A, Ls),
-                     member(L, Ls) ), L1)
-    ;   L1 = L0 ),
+    ->  findall(A, ( member(C, Cs), generic_fallback(KB, C, A) ), As0), sort(As0, Basis),
+        findall(L, ( member(A, Basis), concept_instances(KB, A, Ls), member(L, Ls) ), L1)
+    ;   L1 = L0, Basis = Cs ),
     (   is_list(Opts.among), Opts.among \== []
     ->  maplist([S, A]>>atom_string(A, S), Opts.among, Am), include([L]>>memberchk(L, Am), L1, L2)
     ;   L2 = L1 ),
@@ -316,21 +322,27 @@ value_matches(V, S) :- atom(V), atom_string(V, S0), string_lower(S0, S).
 
 % ---- relations -------------------------------------------------------------------------------------
 
-apply_rel(_, _, _, _, [], []) :- !.
-apply_rel(KB, _, R, Cands, Refs, Out) :-
+apply_rel(_, _, _, _, _, [], []) :- !.
+apply_rel(KB, _, R, _, Cands, Refs, Out) :-
     superlative(_, R), !,
     findall(L, ( member(Ref, Refs), KB:centroid(Ref, RX, RY),
                  exclude(==(Ref), Cands, Cs), Cs \== [],
                  superlative_to_point(KB, R, RX, RY, Cs, [L]) ), Out0),
     sort(Out0, Out).
-apply_rel(KB, Opts, R, Cands, Refs, Out) :-
+apply_rel(KB, Opts, R, Basis, Cands, Refs, Out) :-
     length(Cands, NC), length(Refs, NR),
-    (   NC * NR > 400, bounded(R, Opts, T)
-    ->  bucket_candidates(KB, Refs, T, Near), sort(Cands, SC),
-        include([L]>>ord_memberchk(L, SC), Near, Pool)
-    ;   Pool = Cands ),
-    include([L]>>( member(Ref, Refs), L \== Ref, holds(KB, Opts, R, L, Ref) ), Pool, Out0),
+    (   NC * NR > 200, bounded(R, Opts, T)
+    ->  % each reference against the candidates in the buckets around it (of the basis concepts)
+        (   Basis = exact(Bs)      % the candidates are all the instances of Bs: no set needed
+        ->  findall(L, ( member(Ref, Refs), near_bucket(KB, Ref, T, Bs, L),
+                         L \== Ref, holds(KB, Opts, R, L, Ref) ), Out0)
+        ;   pairs_to_set(Cands, Set), ( Basis = filtered(Bs) -> true ; Bs = none ),
+            findall(L, ( member(Ref, Refs), near_bucket(KB, Ref, T, Bs, L), get_assoc(L, Set, _),
+                         L \== Ref, holds(KB, Opts, R, L, Ref) ), Out0) )
+    ;   findall(L, ( member(L, Cands), member(Ref, Refs), L \== Ref, holds(KB, Opts, R, L, Ref) ), Out0) ),
     sort(Out0, Out).
+
+pairs_to_set(Ls, Set) :- findall(L-t, member(L, Ls), Ps), sort(Ps, S), list_to_assoc(S, Set).
 
 bounded(near, O, O.t_near).
 bounded(next_to, O, O.t_next).
@@ -341,18 +353,20 @@ bounded(behind, O, O.t_direction).
 bounded(left, O, O.t_direction).
 bounded(right, O, O.t_direction).
 
-%   Instances in the buckets within T of any reference (each bucket is bucket_size/1 wide).
-bucket_candidates(KB, Refs, T, Ls) :-
-    bucket_size(B), K is ceiling(T / B),
-    findall(L, ( member(Ref, Refs), KB:centroid(Ref, X, Y),
-                 BX0 is floor(X / B), BY0 is floor(Y / B),
-                 between(-K, K, DX), between(-K, K, DY), BX is BX0 + DX, BY is BY0 + DY,
-                 KB:bucket(BX, BY, L) ), L0),
-    sort(L0, Ls).
+%   The instances in the buckets within T of a reference (each bucket is bucket_size/1 wide).
+%   Only the buckets the disk of radius T around the reference touches.
+near_bucket(KB, Ref, T, Basis, L) :-
+    bucket_size(B),
+    KB:centroid(Ref, X, Y),
+    BX0 is floor((X - T) / B), BX1 is floor((X + T) / B),
+    BY0 is floor((Y - T) / B), BY1 is floor((Y + T) / B),
+    between(BX0, BX1, BX), between(BY0, BY1, BY),
+    bucket_key_ij(BX, BY, Key),
+    (   Basis == none -> KB:bucket(Key, L) ; member(C, Basis), KB:cbucket(Key, C, L) ).
 
 superlative_to_point(KB, R, X, Y, Cs, [Best]) :-
     Cs \== [], !,
-    map_list_to_pairs([L, D]>>( KB:centroid(L, LX, LY), D is (LX-X)**2 + (LY-Y)**2 ), Cs, Ps),
+    findall(D-L, ( member(L, Cs), KB:centroid(L, LX, LY), D is (LX-X)**2 + (LY-Y)**2 ), Ps),
     keysort(Ps, Sorted),
     (   R == nearest -> Sorted = [_-Best|_] ; last(Sorted, _-Best) ).
 superlative_to_point(_, _, _, _, [], []).

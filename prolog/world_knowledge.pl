@@ -7,14 +7,14 @@
       inst(Label, Concept)      cinst(Concept, Label)        generated(Label)
       pose(Label, X, Y, Theta)  (Theta = none when unknown)   centroid(Label, X, Y)
       prop(Label, Key, Value)   occ(Label, Cell)   cell_inst(Cell, Label)   inst_area(Label, Area)
-      label_lex(First, Rest, Label)   bucket(BX, BY, Label)
+      label_lex(First, Rest, Label)   bucket(Key, Label)   cbucket(Key, ConceptOrAncestor, Label)
     Map facts in KB (from the semantic map's world.pl, read as data):
       map_cell(Cell, X, Y, W, H)  map_cell_area(Cell, AreaId)  map_area(AreaId, Label, Concept)
       map_connect(C1, C2)  map_node(N, Kind, X, Y, Cell)  map_node_area(N, A)  map_edge(N1, N2, B, Len)
       map_info(Key, Value)
 */
 :- module(kb_world,
-          [ world_declare/1, world_load_map/3, world_add_instance/3, memorize/3, forget/2,
+          [ world_declare/1, world_load_map/3, world_add_instance/3, memorize/3, forget/2, bucket_key_ij/3,
             update_pose/3, instance_doc/3, dump_world/2, restore_world/2, bucket_size/1 ]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
@@ -23,9 +23,16 @@
 
 bucket_size(3.0).
 
+%!  bucket_key(+X, +Y, -Key) is det.
+%   Instances are hashed into square buckets (bucket_size/1 wide) for the spatial relations; one
+%   integer key, so the lookup is first-argument indexed.
+bucket_key(X, Y, Key) :-
+    bucket_size(B), BX is floor(X / B), BY is floor(Y / B), bucket_key_ij(BX, BY, Key).
+bucket_key_ij(BX, BY, Key) :- Key is BX * 1000003 + BY.
+
 world_declare(KB) :-
     forall(member(P, [inst/2, cinst/2, generated/1, pose/4, centroid/3, prop/3, occ/2, cell_inst/2,
-                      inst_area/2, label_lex/3, inst_word/2, bucket/3, robot/3, seq/2, param/2,
+                      inst_area/2, label_lex/3, inst_word/2, bucket/2, cbucket/3, robot/3, seq/2, param/2,
                       map_cell/5, map_cell_area/2, map_area/3, map_connect/2, map_node/5,
                       map_node_area/2, map_edge/4, map_info/2, map_door/6]),
            dynamic(KB:P)).
@@ -140,8 +147,10 @@ place(KB, Label, X, Y, Cells) :-
         GX is SX / N, GY is SY / N
     ;   GX = X, GY = Y ),
     assertz(KB:centroid(Label, GX, GY)),
-    bucket_size(B), BX is floor(GX / B), BY is floor(GY / B),
-    assertz(KB:bucket(BX, BY, Label)),
+    bucket_key(GX, GY, Key),
+    assertz(KB:bucket(Key, Label)),
+    KB:inst(Label, C),
+    forall(KB:anc(C, A), assertz(KB:cbucket(Key, A, Label))),
     (   findall(A, ( member(C, Cells), KB:map_cell_area(C, A) ), As), As \== []
     ->  msort(As, S), clumped_counts(S, Counts), max_member(_-Best, Counts),
         area_label(KB, Best, AL), assertz(KB:inst_area(Label, AL))
@@ -170,7 +179,7 @@ retract_instance(KB, Label) :-
     retractall(KB:prop(Label, _, _)), retractall(KB:generated(Label)),
     forall(retract(KB:occ(Label, Cell)), retractall(KB:cell_inst(Cell, Label))),
     retractall(KB:inst_area(Label, _)), retractall(KB:label_lex(_, _, Label)),
-    retractall(KB:bucket(_, _, Label)), retractall(KB:inst_word(Label, _)).
+    retractall(KB:bucket(_, Label)), retractall(KB:cbucket(_, _, Label)), retractall(KB:inst_word(Label, _)).
 
 %!  forget(+KB, +Label) is det.
 forget(KB, Label) :-
@@ -293,7 +302,10 @@ resolve(KB, L, C0, C, How, Reply) :-
         ->  instance_doc(KB, L, Doc), retract_instance(KB, L),
             new_label(KB, C, null, L2, _),
             assert_instance(KB, L2, C, Doc.put(_{label: L2, generated: true}))
-        ;   assertz(KB:inst(L, C)), assertz(KB:cinst(C, L)), L2 = L ),
+        ;   assertz(KB:inst(L, C)), assertz(KB:cinst(C, L)), L2 = L,
+            (   KB:bucket(Key, L)
+            ->  retractall(KB:cbucket(_, _, L)), forall(KB:anc(C, A), assertz(KB:cbucket(Key, A, L)))
+            ;   true ) ),
         format(string(Msg), "I already know that ~w ~w is here. Now I know that this is ~w ~w.",
                [A0, N0, A, N]),
         Reply = _{status: resolved, label: L2, message: Msg, existing: [L]}
@@ -306,7 +318,9 @@ colocated(KB, Spec, Here) :-
     (   Cells \== []
     ->  findall(L, ( member(Cell0, Cells), to_atom(Cell0, Cell), KB:cell_inst(Cell, L), \+ area_instance(KB, L) ), L0)
     ;   D = Spec.colocated_distance, X = Spec.x, Y = Spec.y,
-        findall(L, ( KB:pose(L, LX, LY, _), \+ area_instance(KB, L),
+        bucket_size(B), K is ceiling(D / B), K0 is -K, BX0 is floor(X / B), BY0 is floor(Y / B),
+        findall(L, ( between(K0, K, DX), between(K0, K, DY), BX is BX0 + DX, BY is BY0 + DY,
+                     bucket_key_ij(BX, BY, Key), KB:bucket(Key, L), KB:pose(L, LX, LY, _), \+ area_instance(KB, L),
                      (LX - X)**2 + (LY - Y)**2 < D*D ), L0) ),
     sort(L0, Here).
 

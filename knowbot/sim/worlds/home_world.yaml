@@ -19,9 +19,9 @@ doors:  # theta = direction of passage
 objects:
   # kitchen
   - {label: fridge1, concept: Fridge, pose: [1.6, 10.4], theta_deg: -90, size: [0.7, 1.8, 0.7], colour: white}
-  - {label: oven1, concept: Oven, pose: [2.8, 10.5], theta_deg: -90, size: [0.6, 0.9, 0.6], colour: black}
-  - {label: sink1, concept: Sink, pose: [4, 10.55], theta_deg: -90, size: [0.6, 0.9, 0.5], colour: white}
-  - {label: microwave1, concept: Microwave, pose: [5, 10.6], theta_deg: -90, size: [0.5, 0.3, 0.4], colour: grey}
+  - {label: oven1, concept: Oven, pose: [2.8, 10.45], theta_deg: -90, size: [0.6, 0.9, 0.6], colour: black}
+  - {label: sink1, concept: Sink, pose: [4, 10.5], theta_deg: -90, size: [0.6, 0.9, 0.5], colour: white}
+  - {label: microwave1, concept: Microwave, pose: [5, 10.55], theta_deg: -90, size: [0.5, 0.3, 0.4], colour: grey}
   - {label: socket1, concept: Socket, pose: [5.95, 10], theta_deg: 180, size: [0.1, 0.1, 0.05], colour: white}
   - {label: table1, concept: Table, pose: [3.6, 8.2], theta_deg: 0, size: [1.2, 0.75, 0.8], colour: brown}
   - {label: chair1, concept: Chair, pose: [2.9, 8.2], theta_deg: 0, size: [0.45, 0.9, 0.45], colour: brown}
@@ -33,17 +33,17 @@ objects:
   - {label: table2, concept: Table, pose: [3, 3.6], theta_deg: 0, size: [1, 0.45, 0.6], colour: brown}
   - {label: lamp1, concept: Lamp, pose: [1.5, 1.5], theta_deg: 45, size: [0.4, 1.6, 0.4], colour: yellow}
   - {label: bookshelf1, concept: Bookshelf, pose: [3.6, 1.4], theta_deg: 90, size: [1.2, 2, 0.35], colour: brown}
-  - {label: plant1, concept: Plant, pose: [5.7, 1.5], theta_deg: 135, size: [0.5, 1.2, 0.5], colour: green}
+  - {label: plant1, concept: Plant, pose: [5.6, 1.6], theta_deg: 135, size: [0.5, 1.2, 0.5], colour: green}
   - {label: socket2, concept: Socket, pose: [1.25, 2.8], theta_deg: 0, size: [0.1, 0.1, 0.05], colour: white}
   # bedroom
   - {label: bed1, concept: Bed, pose: [12.75, 3.9], theta_deg: 180, size: [1.6, 0.5, 2], colour: white}
-  - {label: wardrobe1, concept: Wardrobe, pose: [10, 1.5], theta_deg: 90, size: [1.6, 2, 0.6], colour: brown}
+  - {label: wardrobe1, concept: Wardrobe, pose: [10, 1.55], theta_deg: 90, size: [1.6, 2, 0.6], colour: brown}
   - {label: lamp2, concept: Lamp, pose: [13.55, 5], theta_deg: 180, size: [0.4, 0.6, 0.4], colour: white}
   - {label: chair3, concept: Chair, pose: [9, 5.8], theta_deg: 0, size: [0.45, 0.9, 0.45], colour: red}
   - {label: socket3, concept: Socket, pose: [13.75, 5.5], theta_deg: 180, size: [0.1, 0.1, 0.05], colour: white}
   # bathroom
   - {label: toilet1, concept: Toilet, pose: [13.35, 9.8], theta_deg: 180, size: [0.4, 0.8, 0.7], colour: white}
-  - {label: sink2, concept: Sink, pose: [11, 10.55], theta_deg: -90, size: [0.6, 0.9, 0.5], colour: white}
+  - {label: sink2, concept: Sink, pose: [11, 10.5], theta_deg: -90, size: [0.6, 0.9, 0.5], colour: white}
   - {label: bathtub1, concept: Bathtub, pose: [10.6, 7.2], theta_deg: 90, size: [1.7, 0.6, 0.75], colour: white}
   # hall
   - {label: plant2, concept: Plant, pose: [7.2, 10.5], theta_deg: -90, size: [0.5, 1.2, 0.5], colour: green}

@@ -22,7 +22,7 @@ rooms:
   - {label: office6, concept: Office, at: [21.6, 12.9]}
   - {label: office7, concept: Office, at: [26.6, 12.9]}
   - {label: office8, concept: Office, at: [32.1, 12.9]}
-  - {label: office9, concept: Office, at: [38.6, 12.9]}
+  - {label: office9, concept: Office, at: [40, 12]}
 doors:  # theta = direction of passage; the corridor doors pass north-south (90 deg)
   - {label: door1, concept: Door, at: [5, 7.5], theta_deg: 90, width: 1}
   - {label: door2, concept: Door, at: [10, 7.5], theta_deg: 90, width: 1}
@@ -59,7 +59,7 @@ objects:
   - {label: socket4, concept: Socket, pose: [15, 1.25], theta_deg: 90, size: [0.1, 0.1, 0.05], colour: white}
   - {label: desk4, concept: Desk, pose: [12.2, 1.6], theta_deg: 90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair4, concept: Chair, pose: [12.2, 2.5], theta_deg: -90, size: [0.5, 0.9, 0.5], colour: black}
-  - {label: whiteboard1, concept: Whiteboard, pose: [11.25, 4.5], theta_deg: 0, size: [2, 1.2, 0.05], colour: white}
+  - {label: whiteboard1, concept: Whiteboard, pose: [11.2, 4.5], theta_deg: 0, size: [2, 1.2, 0.05], colour: white}
   # meeting_room
   - {label: table1, concept: Table, pose: [22.6, 4], theta_deg: 90, size: [2.4, 0.75, 1.2], colour: white}
   - {label: chair5, concept: Chair, pose: [22.6, 5], theta_deg: -90, size: [0.5, 0.9, 0.5], colour: black}
@@ -83,15 +83,15 @@ objects:
   - {label: desk6, concept: Desk, pose: [34.5, 1.6], theta_deg: 90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair10, concept: Chair, pose: [34.5, 2.5], theta_deg: -90, size: [0.5, 0.9, 0.5], colour: black}
   - {label: socket8, concept: Socket, pose: [34.5, 1.25], theta_deg: 90, size: [0.1, 0.1, 0.05], colour: white}
-  - {label: fire_extinguisher1, concept: FireExtinguisher, pose: [31.35, 6.9], theta_deg: 0, size: [0.2, 0.6, 0.2], colour: red}
-  - {label: cabinet4, concept: Cabinet, pose: [31.5, 4], theta_deg: 0, size: [1, 1.8, 0.5], colour: grey}
+  - {label: fire_extinguisher1, concept: FireExtinguisher, pose: [31.3, 6.9], theta_deg: 0, size: [0.2, 0.6, 0.2], colour: red}
+  - {label: cabinet4, concept: Cabinet, pose: [31.45, 4], theta_deg: 0, size: [1, 1.8, 0.5], colour: grey}
   # storage
   - {label: cabinet5, concept: Cabinet, pose: [41.7, 4.5], theta_deg: 180, size: [1, 1.8, 0.5], colour: grey}
   - {label: cabinet6, concept: Cabinet, pose: [41.7, 2.5], theta_deg: 180, size: [1, 1.8, 0.5], colour: grey}
   # office4
   - {label: desk7, concept: Desk, pose: [3, 15.6], theta_deg: -90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair11, concept: Chair, pose: [3, 14.7], theta_deg: 90, size: [0.5, 0.9, 0.5], colour: black}
-  - {label: plant2, concept: Plant, pose: [1.5, 15.7], theta_deg: -45, size: [0.5, 1.2, 0.5], colour: green}
+  - {label: plant2, concept: Plant, pose: [1.6, 15.6], theta_deg: -45, size: [0.5, 1.2, 0.5], colour: green}
   # office5
   - {label: desk8, concept: Desk, pose: [8.6, 15.6], theta_deg: -90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair12, concept: Chair, pose: [8.6, 14.7], theta_deg: 90, size: [0.5, 0.9, 0.5], colour: black}
@@ -106,10 +106,10 @@ objects:
   - {label: chair13, concept: Chair, pose: [12.7, 12.6], theta_deg: 0, size: [0.5, 0.9, 0.5], colour: black}
   - {label: chair14, concept: Chair, pose: [14.5, 12.6], theta_deg: 180, size: [0.5, 0.9, 0.5], colour: black}
   - {label: recycle_bin3, concept: RecycleBin, pose: [11.5, 10.1], theta_deg: 45, size: [0.4, 0.6, 0.4], colour: blue}
-  - {label: socket11, concept: Socket, pose: [11.25, 12.6], theta_deg: 0, size: [0.1, 0.1, 0.05], colour: white}
+  - {label: socket11, concept: Socket, pose: [11.2, 12.6], theta_deg: 0, size: [0.1, 0.1, 0.05], colour: white}
   # restroom
-  - {label: toilet1, concept: Toilet, pose: [17.1, 15.65], theta_deg: -90, size: [0.4, 0.8, 0.7], colour: white}
-  - {label: sink2, concept: Sink, pose: [16.55, 15.75], theta_deg: -90, size: [0.6, 0.9, 0.5], colour: white}
+  - {label: toilet1, concept: Toilet, pose: [17.1, 15.6], theta_deg: -90, size: [0.4, 0.8, 0.7], colour: white}
+  - {label: sink2, concept: Sink, pose: [16.55, 15.7], theta_deg: -90, size: [0.6, 0.9, 0.5], colour: white}
   # office6
   - {label: desk9, concept: Desk, pose: [21.6, 15.6], theta_deg: -90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair15, concept: Chair, pose: [21.6, 14.7], theta_deg: 90, size: [0.5, 0.9, 0.5], colour: black}
@@ -130,12 +130,12 @@ objects:
   - {label: plant4, concept: Plant, pose: [41.6, 15.6], theta_deg: -135, size: [0.5, 1.2, 0.5], colour: green}
   # corridor
   - {label: fire_extinguisher2, concept: FireExtinguisher, pose: [1.35, 8.6], theta_deg: 0, size: [0.2, 0.6, 0.2], colour: red}
-  - {label: plant5, concept: Plant, pose: [2.8, 7.95], theta_deg: 90, size: [0.5, 1.2, 0.5], colour: green}
-  - {label: printer2, concept: Printer, pose: [16, 9.35], theta_deg: -90, size: [0.6, 0.5, 0.5], colour: grey}
-  - {label: recycle_bin5, concept: RecycleBin, pose: [16.5, 9.4], theta_deg: -90, size: [0.4, 0.6, 0.4], colour: blue}
-  - {label: fire_extinguisher3, concept: FireExtinguisher, pose: [21.4, 7.75], theta_deg: 90, size: [0.2, 0.6, 0.2], colour: red}
+  - {label: plant5, concept: Plant, pose: [2.8, 7.9], theta_deg: 90, size: [0.5, 1.2, 0.5], colour: green}
+  - {label: printer2, concept: Printer, pose: [16, 9.3], theta_deg: -90, size: [0.6, 0.5, 0.5], colour: grey}
+  - {label: recycle_bin5, concept: RecycleBin, pose: [16.5, 9.35], theta_deg: -90, size: [0.4, 0.6, 0.4], colour: blue}
+  - {label: fire_extinguisher3, concept: FireExtinguisher, pose: [21.4, 7.7], theta_deg: 90, size: [0.2, 0.6, 0.2], colour: red}
   - {label: recycle_bin6, concept: RecycleBin, pose: [27.5, 9.35], theta_deg: -90, size: [0.4, 0.6, 0.4], colour: blue}
-  - {label: socket13, concept: Socket, pose: [40.8, 7.65], theta_deg: 90, size: [0.1, 0.1, 0.05], colour: white}
+  - {label: socket13, concept: Socket, pose: [40.8, 7.6], theta_deg: 90, size: [0.1, 0.1, 0.05], colour: white}
   - {label: fire_extinguisher4, concept: FireExtinguisher, pose: [40.8, 9.45], theta_deg: -90, size: [0.2, 0.6, 0.2], colour: red}
   # stairwell
   - {label: stairs1, concept: Stairs, pose: [44, 9.5], theta_deg: 180, size: [2, 3, 1.4], colour: grey}
