@@ -149,8 +149,8 @@ place(KB, Label, X, Y, Cells) :-
     assertz(KB:centroid(Label, GX, GY)),
     bucket_key(GX, GY, Key),
     assertz(KB:bucket(Key, Label)),
-    KB:inst(Label, C),
-    forall(KB:anc(C, A), assertz(KB:cbucket(Key, A, Label))),
+    KB:inst(Label, Concept),
+    forall(KB:anc(Concept, Anc), assertz(KB:cbucket(Key, Anc, Label))),
     (   findall(A, ( member(C, Cells), KB:map_cell_area(C, A) ), As), As \== []
     ->  msort(As, S), clumped_counts(S, Counts), max_member(_-Best, Counts),
         area_label(KB, Best, AL), assertz(KB:inst_area(Label, AL))
@@ -297,14 +297,14 @@ resolve(KB, L, C0, C, How, Reply) :-
     concept_name(KB, C0, N0), article(N0, A0),
     (   How == more_specific
     ->  concept_name(KB, C, N), article(N, A),
-        retract(KB:inst(L, C0)), retract(KB:cinst(C0, L)),
-        (   KB:generated(L)
+        (   KB:generated(L)          % a label made from the concept follows it: cabinet1 -> book_cabinet1
         ->  instance_doc(KB, L, Doc), retract_instance(KB, L),
             new_label(KB, C, null, L2, _),
             assert_instance(KB, L2, C, Doc.put(_{label: L2, generated: true}))
-        ;   assertz(KB:inst(L, C)), assertz(KB:cinst(C, L)), L2 = L,
+        ;   retract(KB:inst(L, C0)), retract(KB:cinst(C0, L)),
+            assertz(KB:inst(L, C)), assertz(KB:cinst(C, L)), L2 = L,
             (   KB:bucket(Key, L)
-            ->  retractall(KB:cbucket(_, _, L)), forall(KB:anc(C, A), assertz(KB:cbucket(Key, A, L)))
+            ->  retractall(KB:cbucket(_, _, L)), forall(KB:anc(C, Anc), assertz(KB:cbucket(Key, Anc, L)))
             ;   true ) ),
         format(string(Msg), "I already know that ~w ~w is here. Now I know that this is ~w ~w.",
                [A0, N0, A, N]),

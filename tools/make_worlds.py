@@ -31,13 +31,15 @@ Rect = tuple[float, float, float, float]  # x0, y0, x1, y1 in metres (map frame)
 @dataclass(frozen=True)
 class Plan:
     """A floor plan: map size, the building's outer shells (filled with wall), the free interiors
-    carved out of them (rooms, corridors) and the door openings carved through the walls."""
+    carved out of them (rooms, corridors), the door openings carved through the walls and unknown
+    pockets inside the walls."""
     name: str
     width: float
     height: float
     shells: tuple[Rect, ...]
     rooms: tuple[tuple[str, Rect], ...]
     openings: tuple[Rect, ...]
+    unknown: tuple[Rect, ...] = ()  # unmapped pockets inside the walls (a shaft)
 
     def image(self) -> np.ndarray:
         h, w = _px(self.height), _px(self.width)
@@ -48,6 +50,8 @@ class Plan:
             _fill(a, r, FREE)
         for r in self.openings:
             _fill(a, r, FREE)
+        for r in self.unknown:
+            _fill(a, r, UNKNOWN)
         return a
 
 
@@ -81,7 +85,13 @@ C0, C1 = S1 + WALL, 9.6  # corridor
 N0, N1 = C1 + WALL, 16.0  # north rooms
 EAST = 42.0            # inner face of the east wall
 SOUTH_X = (1.2, 6.0, 11.0, 19.0, 26.0, 31.0, 38.0, EAST)  # west face of the first room, then east faces
-NORTH_X = (1.2, 6.0, 11.0, 16.0, 19.0, 24.0, 29.0, 35.0, EAST)
+# North side: west of a pipe shaft (x 18.5-19.15: two walls with 0.35 m of unknown between them, as a
+# laser never sees inside it) and east of it. The shaft's walls, 0.5 m apart, are the closest parallel
+# wall lines of the map, so they set the cell size along x to about 0.5 m (the cell grid splits every
+# interval between wall lines into parts of at least the smallest spacing).
+NORTH_WEST_X = (1.2, 6.0, 11.0, 16.0, 18.5)
+NORTH_EAST_X = (19.0 + WALL, 24.0, 29.0, 35.0, EAST)
+SHAFT = (18.5 + WALL, N0, 19.0, N1)
 
 
 def _row(names: tuple[str, ...], xs: tuple[float, ...], y0: float, y1: float) -> tuple[tuple[str, Rect], ...]:
@@ -97,9 +107,10 @@ OFFICE = Plan(
         ("corridor", (1.2, C0, EAST, C1)),
         ("stairwell", (EAST + WALL, 6.0, 44.8, 11.2)),
         *_row(("office1", "office2", "lab1", "meeting_room", "office3", "lab2", "storage"), SOUTH_X, S0, S1),
-        *_row(("office4", "office5", "kitchenette", "restroom", "office6", "office7", "office8", "office9"),
-              NORTH_X, N0, N1),
+        *_row(("office4", "office5", "kitchenette", "restroom"), NORTH_WEST_X, N0, N1),
+        *_row(("office6", "office7", "office8", "office9"), NORTH_EAST_X, N0, N1),
     ),
+    unknown=(SHAFT,),
     openings=(
         # south doors (wall y 7.4-7.55)
         door_h(5.0, S1, 1.0), door_h(10.0, S1, 1.0), door_h(12.6, S1, 1.2), door_h(22.6, S1, 1.2),

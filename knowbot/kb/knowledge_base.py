@@ -258,26 +258,27 @@ class KnowledgeBase:
         placed = {o.label: o for o in self.semantic_map.objects} if self.semantic_map else {}
         specs = []
 
-        def check(entry: str, label: str, concept: str, top: str) -> None:
+        def check(entry: str, k: int, label: str, concept: str, top: str) -> None:
+            where = f"{entry}[{k}].concept"
             if concept not in self._concept_set():
-                raise KnowbotError(f"unknown concept {concept!r}", path=path, field=f"{entry}: {label}: concept")
+                raise KnowbotError(f"unknown concept {concept!r} for {label}", path=path, field=where)
             info = self.concept(concept)
             if top == "Person":
                 ok = concept == "Person" or "Person" in info["ancestors"]
             else:
                 ok = info["top"] == top
             if not ok:
-                raise KnowbotError(f"{concept} is not a kind of {top}, as the {entry} entries must be",
-                                   path=path, field=f"{entry}: {label}: concept")
+                raise KnowbotError(f"{label}: {concept} is not a kind of {top}, as the {entry} entries must be",
+                                   path=path, field=where)
 
-        for r in world.rooms:
-            check("rooms", r.label, r.concept, "Area")
-        for d in world.doors:
-            check("doors", d.label, d.concept, "StructuralElement")
+        for k, r in enumerate(world.rooms):
+            check("rooms", k, r.label, r.concept, "Area")
+        for k, d in enumerate(world.doors):
+            check("doors", k, d.label, d.concept, "StructuralElement")
             specs.append({"label": d.label, "concept": d.concept, "x": d.x, "y": d.y, "theta": d.theta,
                           "cells": self._point_cells(d.x, d.y), "props": {"width": d.width}})
-        for o in world.objects:
-            check("objects", o.label, o.concept, "Object")
+        for k, o in enumerate(world.objects):
+            check("objects", k, o.label, o.concept, "Object")
             p = placed.get(o.label)
             cells = [f"c{c}" for c in p.cells] if p else self._footprint_cells(o.x, o.y, o.theta, o.width, o.depth)
             props: dict[str, Any] = {"width": o.width, "depth": o.depth}
@@ -287,8 +288,8 @@ class KnowledgeBase:
                 props["colour"] = o.colour
             specs.append({"label": o.label, "concept": o.concept, "x": o.x, "y": o.y, "theta": o.theta,
                           "cells": cells, "props": props})
-        for pe in world.people:
-            check("people", pe.label, pe.concept, "Person")
+        for k, pe in enumerate(world.people):
+            check("people", k, pe.label, pe.concept, "Person")
             specs.append({"label": pe.label, "concept": pe.concept, "x": pe.x, "y": pe.y, "theta": None,
                           "cells": [], "area": self._area_at(pe.x, pe.y)})
         try:
@@ -559,7 +560,8 @@ def _text(v: Any, fieldname: str) -> str:
 
 
 def _label(v: Any) -> str:
-    v = _text(v, "label")
+    """A label is kept exactly as given (only an empty or blank one is refused)."""
+    _text(v, "label")
     if len(v) > 200:
         raise KnowbotError("a label has at most 200 characters", field="label")
     return v

@@ -30,7 +30,7 @@ commands:
   - {text: "the extinguisher furthest from the emergency door", gold: [fire_extinguisher2], ambiguous: false}
   - {text: "the socket on the left of the cabinet in lab 1", gold: [socket2], ambiguous: false}
   - {text: "go to the plug to the right of the cabinet in lab1", gold: [socket3], ambiguous: false}
-  - {text: "move near the socket behind the desk in office 1", gold: [socket1], ambiguous: false}
+  - {text: "move near the socket next to the desk in office 1", gold: [socket1], ambiguous: false}
   - {text: "go to the whiteboard in the lab", gold: [whiteboard1], ambiguous: false}
   - {text: "the socket on the left of the whiteboard in the meeting room", gold: [socket5], ambiguous: false}
   - {text: "go to the chair behind the table in the meeting room", gold: [chair6], ambiguous: false}
@@ -45,9 +45,9 @@ commands:
   - {text: "the sink far from the coffee machine", gold: [sink2], ambiguous: false}
   - {text: "the recycle bin on the left of the desk next to the window", gold: [recycle_bin1], ambiguous: false}
   - {text: "go to the desk next to the window", gold: [desk5], ambiguous: false}
-  - {text: "the plug behind the desk beside the window", gold: [socket6], ambiguous: false}
+  - {text: "the plug next to the desk beside the window", gold: [socket6], ambiguous: false}
   - {text: "reach the recycle bin next to the printer in lab 2", gold: [recycle_bin2], ambiguous: false}
-  - {text: "go to the bin to the right of the printer in the lab", gold: [recycle_bin2], ambiguous: false}
+  - {text: "go to the bin closest to the printer in the lab", gold: [recycle_bin2], ambiguous: false}
   - {text: "the socket on the left of the printer in lab 2", gold: [socket7], ambiguous: false}
   - {text: "take me to the fire extinguisher in lab 2", gold: [fire_extinguisher1], ambiguous: false}
   - {text: "go to the cabinet closest to the emergency door", gold: [cabinet5], ambiguous: false}
@@ -75,7 +75,7 @@ commands:
   - {text: "the socket near the printer", gold: [socket7], ambiguous: false}
   - {text: "the whiteboard near a socket", gold: [whiteboard2], ambiguous: false}
   - {text: "go to the socket near the cabinet in lab 1", gold: [socket2, socket3], ambiguous: true}
-  - {text: "the socket behind a desk", gold: [socket1, socket4, socket6, socket8, socket9, socket12], ambiguous: true}
+  - {text: "a plug close to a desk", gold: [socket1, socket4, socket6, socket8, socket9, socket12], ambiguous: true}
   - {text: "take me to the cabinet in the storage room", gold: [cabinet5, cabinet6], ambiguous: true}
   - {text: "go to the desk in lab 1", gold: [desk3, desk4], ambiguous: true}
   - {text: "the fire extinguisher in the corridor", gold: [fire_extinguisher2, fire_extinguisher3, fire_extinguisher4], ambiguous: true}

@@ -40,13 +40,16 @@ doors:  # theta = direction of passage; the corridor doors pass north-south (90 
   - {label: door14, concept: Door, at: [30.2, 9.7], theta_deg: 90, width: 1}
   - {label: door15, concept: Door, at: [36.4, 9.7], theta_deg: 90, width: 1}
   - {label: emergency_door1, concept: EmergencyDoor, at: [42.1, 8.6], theta_deg: 0, width: 1.2}
+  # windows: structural elements in the outer walls; theta = through the window, into the room
+  - {label: window1, concept: Window, at: [2.6, 1.125], theta_deg: 90, width: 1.2}  # office1
+  - {label: window2, concept: Window, at: [28.6, 1.125], theta_deg: 90, width: 1.2}  # office3
+  - {label: window3, concept: Window, at: [34, 16.075], theta_deg: -90, width: 1.2}  # office8
 objects:
   # office1
   - {label: desk1, concept: Desk, pose: [1.6, 4], theta_deg: 0, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair1, concept: Chair, pose: [2.5, 4], theta_deg: 180, size: [0.5, 0.9, 0.5], colour: black}
   - {label: socket1, concept: Socket, pose: [1.25, 4], theta_deg: 0, size: [0.1, 0.1, 0.05], colour: white}
   - {label: cabinet1, concept: Cabinet, pose: [4, 1.5], theta_deg: 90, size: [1, 1.8, 0.5], colour: grey}
-  - {label: window1, concept: Window, pose: [2.6, 1.26], theta_deg: 90, size: [1.2, 1.2, 0.1], colour: transparent}
   # office2
   - {label: desk2, concept: Desk, pose: [8.6, 1.6], theta_deg: 90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair2, concept: Chair, pose: [8.6, 2.5], theta_deg: -90, size: [0.5, 0.9, 0.5], colour: black}
@@ -73,13 +76,12 @@ objects:
   - {label: desk5, concept: Desk, pose: [28.6, 1.6], theta_deg: 90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair9, concept: Chair, pose: [28.6, 2.5], theta_deg: -90, size: [0.5, 0.9, 0.5], colour: black}
   - {label: socket6, concept: Socket, pose: [28.6, 1.25], theta_deg: 90, size: [0.1, 0.1, 0.05], colour: white}
-  - {label: window2, concept: Window, pose: [28.6, 1.26], theta_deg: 90, size: [1.2, 1.2, 0.1], colour: transparent}
   - {label: recycle_bin1, concept: RecycleBin, pose: [30.1, 1.45], theta_deg: 90, size: [0.4, 0.6, 0.4], colour: blue}
   - {label: cabinet3, concept: Cabinet, pose: [28.6, 7.1], theta_deg: -90, size: [1, 1.8, 0.5], colour: grey}
   # lab2
   - {label: printer1, concept: Printer, pose: [37.7, 5.5], theta_deg: 180, size: [0.6, 0.5, 0.5], colour: grey}
   - {label: recycle_bin2, concept: RecycleBin, pose: [37.75, 5], theta_deg: 180, size: [0.4, 0.6, 0.4], colour: blue}
-  - {label: socket7, concept: Socket, pose: [37.95, 6], theta_deg: 180, size: [0.1, 0.1, 0.05], colour: white}
+  - {label: socket7, concept: Socket, pose: [37.95, 6.7], theta_deg: 180, size: [0.1, 0.1, 0.05], colour: white}
   - {label: desk6, concept: Desk, pose: [34.5, 1.6], theta_deg: 90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair10, concept: Chair, pose: [34.5, 2.5], theta_deg: -90, size: [0.5, 0.9, 0.5], colour: black}
   - {label: socket8, concept: Socket, pose: [34.5, 1.25], theta_deg: 90, size: [0.1, 0.1, 0.05], colour: white}
@@ -122,7 +124,6 @@ objects:
   # office8
   - {label: desk11, concept: Desk, pose: [32.1, 15.6], theta_deg: -90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair17, concept: Chair, pose: [32.1, 14.7], theta_deg: 90, size: [0.5, 0.9, 0.5], colour: black}
-  - {label: window3, concept: Window, pose: [34, 15.94], theta_deg: -90, size: [1.2, 1.2, 0.1], colour: transparent}
   # office9
   - {label: desk12, concept: Desk, pose: [38.6, 13.5], theta_deg: -90, size: [1.4, 0.75, 0.7], colour: brown}
   - {label: chair18, concept: Chair, pose: [38.6, 12.6], theta_deg: 90, size: [0.5, 0.9, 0.5], colour: black}
@@ -137,8 +138,6 @@ objects:
   - {label: recycle_bin6, concept: RecycleBin, pose: [27.5, 9.35], theta_deg: -90, size: [0.4, 0.6, 0.4], colour: blue}
   - {label: socket13, concept: Socket, pose: [40.8, 7.6], theta_deg: 90, size: [0.1, 0.1, 0.05], colour: white}
   - {label: fire_extinguisher4, concept: FireExtinguisher, pose: [40.8, 9.45], theta_deg: -90, size: [0.2, 0.6, 0.2], colour: red}
-  # stairwell
-  - {label: stairs1, concept: Stairs, pose: [44, 9.5], theta_deg: 180, size: [2, 3, 1.4], colour: grey}
 people:
   - {label: luca, concept: Person, at: [3.5, 5]}  # office1
   - {label: giulia, concept: Person, at: [15.5, 4.5]}  # lab1
