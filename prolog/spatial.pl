@@ -86,7 +86,7 @@ superlative(furthest, furthest). superlative(farthest, furthest).
 modifier_word(KB, W) :-
     \+ stop_word(W), \+ command_word(W), \+ head_start(KB, W), \+ relation_start(W).
 
-head_start(KB, W) :- ( KB:label_lex(W, _, _) -> true ; lex_match(KB, [W], _, _) -> true ).
+head_start(KB, W) :- ( KB:label_lex(W, _, _) -> true ; KB:lexv(W, _, _) -> true ).
 relation_start(W) :- rel_first(W, _, _), !.
 
 stop_word(the).

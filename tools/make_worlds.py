@@ -126,7 +126,7 @@ OFFICE = Plan(
 # ---- home: a flat -----------------------------------------------------------------------------------
 # Inside the outer walls x 1.2-13.8, y 1.2-10.8. A hall runs north-south in the middle (x 6.15-8.2);
 # west of it the living room (south, y 1.2-6.2) and the kitchen (north, y 6.35-10.8), joined by a door;
-# east of it the bedroom (south, y 1.2-6.6) and the bathroom (north, y 6.75-10.8).
+# east of it the bedroom (south, y 1.2-6.8) and the bathroom (north, y 6.95-10.8).
 HOME = Plan(
     name="home", width=15.0, height=12.0,
     shells=((1.2 - WALL, 1.2 - WALL, 13.8 + WALL, 10.8 + WALL),),
@@ -134,8 +134,8 @@ HOME = Plan(
         ("hall", (6.0 + WALL, 1.2, 8.2, 10.8)),
         ("living_room", (1.2, 1.2, 6.0, 6.2)),
         ("kitchen", (1.2, 6.2 + WALL, 6.0, 10.8)),
-        ("bedroom", (8.2 + WALL, 1.2, 13.8, 6.6)),
-        ("bathroom", (8.2 + WALL, 6.6 + WALL, 13.8, 10.8)),
+        ("bedroom", (8.2 + WALL, 1.2, 13.8, 6.8)),
+        ("bathroom", (8.2 + WALL, 6.8 + WALL, 13.8, 10.8)),
     ),
     openings=(
         door_v(4.2, 6.0, 1.0),    # hall - living room

@@ -433,6 +433,10 @@ class KnowledgeBase:
         "which one?": "the one near the door").
         \\raises KnowbotError: no known name in the description, a relation word it cannot read.
         """
+        if not isinstance(description, str) and not (
+                isinstance(description, (list, tuple)) and all(isinstance(w, str) for w in description)):
+            raise KnowbotError(f"a description is a text or a list of words, not {type(description).__name__}",
+                               field="description")
         text = description if isinstance(description, str) else " ".join(description)
         toks = tokens(text) if isinstance(description, str) else [t.lower() for t in description]
         if not toks:

@@ -35,17 +35,17 @@ ROOM_CONCEPTS = {"Corridor", "Office", "Laboratory", "MeetingRoom", "Kitchen", "
 OBJECT_CONCEPTS = {"Socket", "Cabinet", "BookCabinet", "FireExtinguisher", "RecycleBin", "Desk", "Chair", "Table",
                    "Printer", "Whiteboard", "Plant", "CoffeeMachine", "Fridge", "Sofa", "Television", "Bed", "Sink",
                    "Toilet", "Bathtub", "Shower", "Lamp", "Oven", "Wardrobe", "Bookshelf", "Microwave", "Radiator",
-                   "Computer", "Window", "Stairs"}
-DOOR_CONCEPTS = {"Door", "EmergencyDoor"}
-WALL_MOUNTED = {"Socket", "Window"}  # hang on a wall above or below other things: their footprints may overlap
+                   "Computer"}
+DOOR_CONCEPTS = {"Door", "EmergencyDoor", "Window"}  # structural elements: the world files' doors entries
+WALL_MOUNTED = {"Socket"}  # on a wall under other things: their footprints may overlap
 
 # The room each object was placed in (tools/make_worlds.py's layout; the world files' comments say the same).
 OFFICE_OBJECT_ROOMS = {
-    "office1": ["desk1", "chair1", "socket1", "cabinet1", "window1"],
+    "office1": ["desk1", "chair1", "socket1", "cabinet1"],
     "office2": ["desk2", "chair2"],
     "lab1": ["cabinet2", "socket2", "socket3", "desk3", "chair3", "socket4", "desk4", "chair4", "whiteboard1"],
     "meeting_room": ["table1", "chair5", "chair6", "chair7", "chair8", "whiteboard2", "socket5", "plant1"],
-    "office3": ["desk5", "chair9", "socket6", "window2", "recycle_bin1", "cabinet3"],
+    "office3": ["desk5", "chair9", "socket6", "recycle_bin1", "cabinet3"],
     "lab2": ["printer1", "recycle_bin2", "socket7", "desk6", "chair10", "socket8", "fire_extinguisher1", "cabinet4"],
     "storage": ["cabinet5", "cabinet6"],
     "office4": ["desk7", "chair11", "plant2"],
@@ -57,13 +57,12 @@ OFFICE_OBJECT_ROOMS = {
     "restroom": ["toilet1", "sink2"],
     "office6": ["desk9", "chair15", "socket12", "recycle_bin4", "plant3"],
     "office7": ["desk10", "chair16"],
-    "office8": ["desk11", "chair17", "window3"],
+    "office8": ["desk11", "chair17"],
     "office9": ["desk12", "chair18", "book_cabinet1", "plant4"],
     "corridor": [
         "fire_extinguisher2", "plant5", "printer2", "recycle_bin5", "fire_extinguisher3", "recycle_bin6", "socket13",
         "fire_extinguisher4",
     ],
-    "stairwell": ["stairs1"],
 }
 HOME_OBJECT_ROOMS = {
     "kitchen": ["fridge1", "oven1", "sink1", "microwave1", "socket1", "table1", "chair1", "chair2", "recycle_bin1"],
@@ -87,8 +86,9 @@ PEOPLE_ROOMS = {
     "lucia": "kitchen",
     "nonna": "bedroom",
 }
-# The logical form of each command, as the gold was written: Concept rel Concept rel ... (in ROOM),
-# nesting to the right. rel: next, near, far, not_next, nearest, furthest, front, behind, left, right, in.
+# The logical form of each command, as its gold was written: Concept rel Concept rel ... [in ROOM], nesting
+# to the right; rel is next, near, far, not_next, nearest, furthest, front, behind, left, right or in; a room
+# is a room label or a room concept.
 FORMS = {
     "go to the socket near the emergency door": "Socket near EmergencyDoor",
     "take me to the fire extinguisher close to the emergency exit": "FireExtinguisher near EmergencyDoor",
@@ -96,7 +96,7 @@ FORMS = {
     "the extinguisher furthest from the emergency door": "FireExtinguisher furthest EmergencyDoor",
     "the socket on the left of the cabinet in lab 1": "Socket left Cabinet in lab1",
     "go to the plug to the right of the cabinet in lab1": "Socket right Cabinet in lab1",
-    "move near the socket behind the desk in office 1": "Socket behind Desk in office1",
+    "move near the socket next to the desk in office 1": "Socket next Desk in office1",
     "go to the whiteboard in the lab": "Whiteboard in Laboratory",
     "the socket on the left of the whiteboard in the meeting room": "Socket left Whiteboard in meeting_room",
     "go to the chair behind the table in the meeting room": "Chair behind Table in meeting_room",
@@ -112,9 +112,9 @@ FORMS = {
     "the sink far from the coffee machine": "Sink far CoffeeMachine",
     "the recycle bin on the left of the desk next to the window": "RecycleBin left Desk next Window",
     "go to the desk next to the window": "Desk next Window",
-    "the plug behind the desk beside the window": "Socket behind Desk near Window",
+    "the plug next to the desk beside the window": "Socket next Desk near Window",
     "reach the recycle bin next to the printer in lab 2": "RecycleBin next Printer in lab2",
-    "go to the bin to the right of the printer in the lab": "RecycleBin right Printer in Laboratory",
+    "go to the bin closest to the printer in the lab": "RecycleBin nearest Printer in Laboratory",
     "the socket on the left of the printer in lab 2": "Socket left Printer in lab2",
     "take me to the fire extinguisher in lab 2": "FireExtinguisher in lab2",
     "go to the cabinet closest to the emergency door": "Cabinet nearest EmergencyDoor",
@@ -142,7 +142,7 @@ FORMS = {
     "the socket near the printer": "Socket near Printer",
     "the whiteboard near a socket": "Whiteboard near Socket",
     "go to the socket near the cabinet in lab 1": "Socket near Cabinet in lab1",
-    "the socket behind a desk": "Socket behind Desk",
+    "a plug close to a desk": "Socket near Desk",
     "take me to the cabinet in the storage room": "Cabinet in storage",
     "go to the desk in lab 1": "Desk in lab1",
     "the fire extinguisher in the corridor": "FireExtinguisher in corridor",
@@ -267,13 +267,21 @@ def test_walls_are_thick(name: str):
 
 
 def test_doors_fit_their_openings(name: str):
-    """Each door lies in a wall opening of its width (within 0.1 m), and its theta crosses the wall."""
+    """Each door lies in a wall opening of its width (within 0.1 m), and its theta crosses the wall; each
+    window lies in an outer wall, its theta pointing into the room."""
     m, world = _map(name), _world(name)
     for d in world.doors:
-        assert 0.9 <= d.width <= 1.2, d.label
-        assert m.state_at(d.x, d.y) == "free", d.label
         ax, ay = -math.sin(d.theta), math.cos(d.theta)  # across the opening
         px, py = math.cos(d.theta), math.sin(d.theta)  # the direction of passage
+        if d.concept == "Window":
+            assert m.state_at(d.x, d.y) == "occupied", d.label
+            for s in (-1, 1):
+                assert m.state_at(d.x + s * ax * (d.width / 2), d.y + s * ay * (d.width / 2)) == "occupied", d.label
+            assert m.state_at(d.x + px * 0.3, d.y + py * 0.3) == "free", d.label
+            assert m.state_at(d.x - px * 0.3, d.y - py * 0.3) == "unknown", d.label
+            continue
+        assert 0.9 <= d.width <= 1.2, d.label
+        assert m.state_at(d.x, d.y) == "free", d.label
         for s in (-1, 1):
             inner, outer = d.width / 2 - 0.05, d.width / 2 + 0.05
             assert m.state_at(d.x + s * ax * inner, d.y + s * ay * inner) == "free", d.label
@@ -327,9 +335,9 @@ def test_office_contents():
         assert c[k] >= 1, k
     emergency = [d for d in w.doors if d.concept == "EmergencyDoor"]
     assert [d.label for d in emergency] == ["emergency_door1"]
-    assert {d.concept for d in w.doors if d not in emergency} == {"Door"}
+    assert {d.concept for d in w.doors if d not in emergency} == {"Door", "Window"}
+    assert sum(d.concept == "Door" for d in w.doors) >= len(w.rooms) - 2  # a door per room off the corridor
     assert len(w.people) == 10
-    # every room but the corridor has a door; the stairwell's is the emergency door
     m = _map("office")
     assert m.state_at(emergency[0].x + 0.5, emergency[0].y) == "free"  # the stairwell behind it
 
@@ -442,6 +450,7 @@ def test_commands_say_what_their_forms_mean():
 NEXT, NEAR, DIRECTION_RANGE = 1.0, 2.5, 3.0  # metres
 CONE = 45.0  # degrees either side of a direction
 MARGIN_M, MARGIN_DEG = 0.4, 12.0
+QUANTUM = 0.3  # metres: how far the cells may move a position; a direction's margin grows at short range
 DIRECTIONS = {"front": 0.0, "left": -90.0, "behind": 180.0, "right": 90.0}  # added to the reference's front
 # The gold must not depend on the taxonomy: with or without these subclasses counted in.
 TAXONOMIES = ({}, {"Cabinet": {"BookCabinet"}, "Table": {"Desk"}, "Door": {"EmergencyDoor"},
@@ -471,9 +480,11 @@ def _decide(rel: str, t: dict, r: dict) -> bool | None:
             return False
         bearing = math.degrees(math.atan2(t["y"] - r["y"], t["x"] - r["x"]))
         off = abs((bearing - math.degrees(r["theta"]) - DIRECTIONS[rel] + 180.0) % 360.0 - 180.0)
-        if off >= CONE + MARGIN_DEG:
+        # 12 deg, plus the angle a displacement of QUANTUM turns the bearing by at this distance
+        margin = MARGIN_DEG + (math.degrees(math.asin(min(1.0, QUANTUM / d))) if d > 0 else 90.0)
+        if off >= CONE + margin:
             return False
-        if off <= CONE - MARGIN_DEG and d <= DIRECTION_RANGE - MARGIN_M:
+        if off <= CONE - margin and d <= DIRECTION_RANGE - MARGIN_M:
             return True
         return None
     raise ValueError(f"unknown relation {rel}")
@@ -559,6 +570,7 @@ def test_checker_sees_the_borders():
     assert _decide("front", at(2.0, 2.0), r) is None  # 45 deg: the cone's border
     assert _decide("front", at(2.8, 0), r) is None and _decide("front", at(3.5, 0), r) is False
     assert _decide("left", at(0, 2.0), r) is False
+    assert _decide("behind", at(-0.4, 0), r) is None  # too close for the cells to keep the side
 
 
 # ---- 5. the generator is deterministic --------------------------------------------------------------

@@ -44,7 +44,7 @@ objects:
   # bathroom
   - {label: toilet1, concept: Toilet, pose: [13.35, 9.8], theta_deg: 180, size: [0.4, 0.8, 0.7], colour: white}
   - {label: sink2, concept: Sink, pose: [11, 10.5], theta_deg: -90, size: [0.6, 0.9, 0.5], colour: white}
-  - {label: bathtub1, concept: Bathtub, pose: [10.6, 7.2], theta_deg: 90, size: [1.7, 0.6, 0.75], colour: white}
+  - {label: bathtub1, concept: Bathtub, pose: [10.6, 7.4], theta_deg: 90, size: [1.7, 0.6, 0.75], colour: white}
   # hall
   - {label: plant2, concept: Plant, pose: [7.2, 10.5], theta_deg: -90, size: [0.5, 1.2, 0.5], colour: green}
 people:
