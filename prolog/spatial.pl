@@ -329,7 +329,18 @@ apply_rel(KB, _, R, _, Cands, Refs, Out) :-
                  exclude(==(Ref), Cands, Cs), Cs \== [],
                  superlative_to_point(KB, R, RX, RY, Cs, [L]) ), Out0),
     sort(Out0, Out).
+apply_rel(KB, Opts, in, Basis, Cands, Refs, Out) :-
+    % without a map an object's area is only the nearest area's centre: when no candidate is
+    % nearest to the area named, the one closest to it is meant ("the television in the living room")
+    Refs = [Ref], KB:inst(Ref, C), top_class(KB, C, 'Area'),
+    \+ ( member(L, Cands), ( KB:inst_area(L, _) ; KB:occ(L, _) ) ), !,
+    apply_rel_(KB, Opts, in, Basis, Cands, Refs, Out0),
+    (   Out0 \== [] -> Out = Out0
+    ;   KB:centroid(Ref, X, Y), superlative_to_point(KB, nearest, X, Y, Cands, Out) ).
 apply_rel(KB, Opts, R, Basis, Cands, Refs, Out) :-
+    apply_rel_(KB, Opts, R, Basis, Cands, Refs, Out).
+
+apply_rel_(KB, Opts, R, Basis, Cands, Refs, Out) :-
     length(Cands, NC), length(Refs, NR),
     (   NC * NR > 200, bounded(R, Opts, T)
     ->  % each reference against the candidates in the buckets around it (of the basis concepts)

@@ -52,10 +52,12 @@ def huric_grounding(data: Path, out: Path | None) -> ExperimentResult:
                     try:
                         g = kb.ground(text, qsr=qsr)
                         status, ents = g.status, g.entities
+                        no_ref = g.relation is not None and g.reference == []
                     except KnowbotError:
-                        status, ents = "ERROR", []
+                        status, ents, no_ref = "ERROR", [], False
                     ok = status == "OK" and (ents[0] == gold if gold else ents[0] in gold_atoms)
-                    kind = "correct" if ok else ("wrong" if status == "OK" else status.lower())
+                    kind = "correct" if ok else ("wrong" if status == "OK" else
+                                                 "no reference" if status == "NONE" and no_ref else status.lower())
                     outcomes[qsr][kind] += 1
                     if qsr:
                         per_frame.setdefault(fe.type, Counter())[kind] += 1
@@ -68,7 +70,7 @@ def huric_grounding(data: Path, out: Path | None) -> ExperimentResult:
     for name, c in sorted(per_frame.items(), key=lambda kv: -sum(kv[1].values())):
         n = sum(c.values())
         rows.append({"frame element": name, "evaluated": n, "correct": c["correct"], "wrong": c["wrong"],
-                     "multi": c["multi"], "none": c["none"], "error": c["error"],
+                     "multi": c["multi"], "none": c["none"], "no reference": c["no reference"], "error": c["error"],
                      "accuracy": c["correct"] / n})
     summary = {}
     for qsr, label in ((True, "with QSR"), (False, "without QSR")):
@@ -80,13 +82,16 @@ def huric_grounding(data: Path, out: Path | None) -> ExperimentResult:
     summary["commands"] = len(files)
     res = ExperimentResult(
         "huric-grounding", "HuRIC development set: frame elements grounded to the gold entity",
-        ["frame element", "evaluated", "correct", "wrong", "multi", "none", "error", "accuracy"], rows,
+        ["frame element", "evaluated", "correct", "wrong", "multi", "none", "no reference", "error", "accuracy"], rows,
         summary=summary,
         reference="no thesis figure: HuRIC (Bastianelli et al.) is a development set here; "
                   "the gold is the lexical grounding of the frame element's semantic head",
         notes=["thresholds for HuRIC's grid units: t_near 3.0, t_next 1.5, t_direction 3.0",
                "each command's own semantic map is loaded (entities, types, lexical references, x, y)",
-               "OK with the gold entity is correct; OK with another is wrong; MULTI and NONE are not grounded"])
+               "OK with the gold entity is correct; OK with another is wrong; MULTI and NONE are not grounded",
+               "no reference: NONE because the phrase's reference (\"the living room\") is not in that command's map",
+               "error: no known name (pronouns, entities missing from the map) or a direction relative to the "
+               "robot, whose pose HuRIC does not give"])
     if out:
         import json
 

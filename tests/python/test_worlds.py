@@ -373,7 +373,8 @@ def test_objects_and_people_land_in_their_rooms(name: str, built: dict[str, Sema
     sgm, world = built[name], _world(name)
     expected = _expected_rooms(name)
     label = {a.id: a.label for a in sgm.areas}
-    wrong = [(o.label, label.get(o.area), expected[o.label]) for o in sgm.objects if label.get(o.area) != expected[o.label]]
+    wrong = [(o.label, label.get(o.area), expected[o.label]) for o in sgm.objects
+             if label.get(o.area) != expected[o.label]]
     assert not wrong, wrong
     for p in world.people:
         col, row = sgm.to_pixel(p.x, p.y)

@@ -1,5 +1,5 @@
 # The home world: a flat on home.yaml (drawn by tools/make_worlds.py). A hall runs north-south in the
-# middle (x 6.2-8.2); west of it the living room (south) and the kitchen (north), joined by a door; east
+# middle (x 6.15-8.2); west of it the living room (south) and the kitchen (north), joined by a door; east
 # of it the bedroom (south) and the bathroom (north). Map frame in metres, x east, y north.
 # Objects: pose [x, y], theta_deg = the object's front (outward normal), size [W, H, D]; comments name
 # the room each object stands in.

@@ -1,7 +1,8 @@
 # The office world: a university department floor like Sapienza DIAG's (thesis ch. 3), on office.yaml
-# (drawn by tools/make_worlds.py). A 2 m corridor runs west-east (y 7.6-9.6) with offices, two laboratories,
+# (drawn by tools/make_worlds.py). A 2 m corridor runs west-east (y 7.55-9.6) with offices, two laboratories,
 # a meeting room, a storage room (south side), a kitchenette and a restroom (north side); at its east end
-# the emergency exit opens onto a small stairwell. Map frame in metres, x east, y north.
+# the emergency exit opens onto a small stairwell; a closed pipe shaft separates the restroom from office6.
+# Map frame in metres, x east, y north.
 # Objects: pose [x, y], theta_deg = the object's front (outward normal, usually away from the wall it
 # stands against), size [W, H, D]. Comments name the room each object stands in.
 map: office.yaml
