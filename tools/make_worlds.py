@@ -7,7 +7,9 @@ Writes office.png/office.yaml (a university department floor like Sapienza's DIA
 with offices, two laboratories, a meeting room, a kitchenette, a restroom and a storage room on both
 sides, and an emergency exit onto a stairwell at its east end) and home.png/home.yaml (hall, kitchen,
 living room, bedroom, bathroom). Free space is grey 254, walls (0.15 m thick) 0, the unknown outside the
-building 205. Deterministic: no randomness, so rerunning it rewrites the files byte for byte.
+building (and inside a closed pipe shaft) 205. Deterministic: no randomness, so rerunning it rewrites the
+files byte for byte. Wall thickness: the core's wall detection finds the wall directions of these clean
+maps reliably with 3-px walls, not with 4-px ones (0.2 m).
 
 The world files next to the maps (office_world.yaml, home_world.yaml) use the same coordinates: map
 frame in metres, origin at the image's lower-left corner, x east, y north.
