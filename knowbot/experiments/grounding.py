@@ -174,6 +174,7 @@ def figure_3_18(data: Path, out: Path | None, *, repetitions: int = 5, seed: int
     mean = {k: [v / repetitions for v in vals] for k, vals in sums.items()}
     rows = [{"objects known": k, "unambiguous (QSR)": mean["unamb_qsr"][k],
              "of them correct": mean["unamb_qsr_correct"][k], "unambiguous (no QSR)": mean["unamb_noqsr"][k],
+             "correct (no QSR)": mean["unamb_noqsr_correct"][k],
              "ambiguous (QSR)": mean["amb_qsr"][k], "ambiguous (no QSR)": mean["amb_noqsr"][k]}
             for k in range(n + 1)]
     # full knowledge, with QSR: which unambiguous commands are not grounded to their gold, and what the
@@ -194,17 +195,20 @@ def figure_3_18(data: Path, out: Path | None, *, repetitions: int = 5, seed: int
         "full knowledge, QSR: unambiguous grounded correctly": rows[-1]["of them correct"],
         "thesis, full knowledge, QSR: unambiguous grounded": 50,
         "full knowledge, no QSR: unambiguous grounded": rows[-1]["unambiguous (no QSR)"],
+        "full knowledge, no QSR: unambiguous grounded correctly": rows[-1]["correct (no QSR)"],
         "full knowledge, QSR: ambiguous grounded (to one object)": rows[-1]["ambiguous (QSR)"],
         "ambiguous at full knowledge": dict(amb_full),
         "unambiguous not grounded at full knowledge": misses,
     }
     res = ExperimentResult(
         "figure-3.18", "Fig. 3.18: mean grounded commands vs objects known (office world, 5 random orders)",
-        ["objects known", "unambiguous (QSR)", "of them correct", "unambiguous (no QSR)", "ambiguous (QSR)",
-         "ambiguous (no QSR)"], rows, summary=summary,
+        ["objects known", "unambiguous (QSR)", "of them correct", "unambiguous (no QSR)", "correct (no QSR)",
+         "ambiguous (QSR)", "ambiguous (no QSR)"], rows, summary=summary,
         reference="thesis Fig. 3.18: with full knowledge and the QSR every one of the 50 unambiguous commands "
                   "is grounded; without the QSR only objects whose category has one member are",
-        notes=["grounded = the knowledge base returns one object (OK); 'of them correct' = that object is the gold",
+        notes=["grounded = the knowledge base returns one object (OK); 'correct' = that object is the gold; "
+               "the plot shows the correct ones for the unambiguous commands (with few objects known, a "
+               "command is often grounded to the only socket known, which is not the one meant)",
                "the map, rooms, doors and people are known from the tour; objects are added in random order",
                "commands: knowbot/experiments/data/office_commands.yaml (written for knowbot's office world; "
                "the thesis's 78 student commands are not published)"])
@@ -213,8 +217,9 @@ def figure_3_18(data: Path, out: Path | None, *, repetitions: int = 5, seed: int
 
         ks = list(range(n + 1))
         line_chart(out / "figure-3.18.png", {
-            "unambiguous, QSR": (ks, mean["unamb_qsr"]), "unambiguous, no QSR": (ks, mean["unamb_noqsr"]),
+            "unambiguous correct, QSR": (ks, mean["unamb_qsr_correct"]),
+            "unambiguous correct, no QSR": (ks, mean["unamb_noqsr_correct"]),
             "ambiguous, QSR": (ks, mean["amb_qsr"]), "ambiguous, no QSR": (ks, mean["amb_noqsr"])},
-            title="Fig. 3.18: grounded commands vs objects known (mean of 5 random orders)",
+            title=f"Fig. 3.18: grounded commands vs objects known (mean of {repetitions} random orders)",
             xlabel="objects known", ylabel="grounded commands", hlines={"50 unambiguous (thesis)": 50})
     return res

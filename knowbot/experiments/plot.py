@@ -1,6 +1,7 @@
 """A small line chart in PNG with Pillow (the experiments' plots; no plotting library needed)."""
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Sequence
 
@@ -28,16 +29,20 @@ def line_chart(path: str | Path, series: dict[str, tuple[Sequence[float], Sequen
         return (left + (x - x0) / (x1 - x0) * (w - left - right), h - bottom - (y - y0) / (y1 - y0) * (h - top - bottom))
 
     d.rectangle([left, top, w - right, h - bottom], outline="black")
-    for k in range(6):
-        yv = y0 + (y1 - y0) * k / 5
+    step = _nice_step((y1 - y0) / 6)
+    yv = 0.0
+    while yv <= y1 + 1e-9:
         _, yy = px(x0, yv)
         d.line([left - 4, yy, left, yy], fill="black")
-        d.text((left - 40, yy - 6), f"{yv:.0f}", fill="black", font=font)
-    for k in range(6):
-        xv = x0 + (x1 - x0) * k / 5
+        d.text((left - 40, yy - 6), f"{yv:g}", fill="black", font=font)
+        yv += step
+    step = _nice_step((x1 - x0) / 6)
+    xv = math.ceil(x0 / step) * step
+    while xv <= x1 + 1e-9:
         xx, _ = px(xv, y0)
         d.line([xx, h - bottom, xx, h - bottom + 4], fill="black")
-        d.text((xx - 8, h - bottom + 8), f"{xv:.0f}", fill="black", font=font)
+        d.text((xx - 8, h - bottom + 8), f"{xv:g}", fill="black", font=font)
+        xv += step
     d.text((w / 2 - 3 * len(title), 15), title, fill="black", font=font)
     d.text(((left + w - right) / 2 - 3 * len(xlabel), h - 25), xlabel, fill="black", font=font)
     d.text((8, top - 25), ylabel, fill="black", font=font)
@@ -59,3 +64,14 @@ def line_chart(path: str | Path, series: dict[str, tuple[Sequence[float], Sequen
     path = Path(path)
     img.save(path)
     return path
+
+
+def _nice_step(raw: float) -> float:
+    """1, 2 or 5 times a power of ten, at least raw."""
+    if raw <= 0:
+        return 1.0
+    p = 10 ** math.floor(math.log10(raw))
+    for m in (1, 2, 5, 10):
+        if m * p >= raw:
+            return m * p
+    return 10 * p
