@@ -37,6 +37,8 @@ if(KNOWBOT_BUILD_PYTHON)
   pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp)
   target_link_libraries(_core PRIVATE knowbot_gridmap)
   install(TARGETS _core LIBRARY DESTINATION knowbot)
+  # the knowledge base's Prolog files travel with the package (knowbot.kb looks beside it)
+  install(DIRECTORY prolog/ DESTINATION knowbot/prolog FILES_MATCHING PATTERN "*.pl")
 endif()
 
 # ---- Tests and benchmarks --------------------------------------------------------------------

@@ -52,8 +52,11 @@ test: build
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error
 	$(PY) -m pytest -q tests/python
 
+PIN := $$(command -v taskset >/dev/null && echo taskset -c 0)
+
 bench: build
-	$$(command -v taskset >/dev/null && echo taskset -c 0) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
+	$(PIN) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
+	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
 
 clean:
 	rm -rf build out $(VENV)

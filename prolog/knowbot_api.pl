@@ -131,6 +131,8 @@ dispatch(ground, Req, Res) :-
         Res = R0.put(_{span: [S, E], np: J})
     ;   Res = null ).
 dispatch(relations, _, Rs) :- relation_names(Rs).
+dispatch(relation_start, Req, B) :-
+    atoms(Req.tokens, Ts), ( starts_relation(Ts) -> B = true ; B = false ).
 dispatch(stats, Req, _{instances: NI, cells: NC, concepts: NK}) :-
     kb(Req, KB), aggregate_all(count, KB:inst(_, _), NI),
     aggregate_all(count, KB:map_cell(_, _, _, _, _), NC), aggregate_all(count, KB:concept(_), NK).

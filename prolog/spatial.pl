@@ -14,7 +14,7 @@
       in          the instance lies in the area (or shares a cell with the reference object)
       on, under   shares a cell with the reference, or d < t_next
 */
-:- module(kb_spatial, [parse_description/4, ground/4, relation_names/1]).
+:- module(kb_spatial, [parse_description/4, ground/4, relation_names/1, starts_relation/1]).
 :- use_module(library(lists)).
 :- use_module(library(apply)).
 :- use_module(library(pairs)).
@@ -89,6 +89,10 @@ modifier_word(KB, W) :-
 head_start(KB, W) :- ( KB:label_lex(W, _, _) -> true ; KB:lexv(W, _, _) -> true ).
 relation_start(W) :- rel_first(W, _, _), !.
 
+%!  starts_relation(+Tokens) is semidet.
+%   Tokens begin with a whole relation phrase ("near", "on the left of").
+starts_relation(Ts) :- phrase(( filler, rel_phrase(_) ), Ts, _), !.
+
 stop_word(the).
 stop_word(a).
 stop_word(an).
@@ -127,13 +131,13 @@ label_phrase(KB, Ls, [F|Ts], Rest) :-
 
 concept_phrase(KB, Cs, Ts, Rest) :- lex_match(KB, Ts, Cs, Rest).
 
-rel_part(KB, none, Rel) --> filler, rel_phrase(R), !, np(KB, Ref), { Rel = rel(R, Ref) }.
+rel_part(KB, none, Rel) --> filler, rel_phrase(R), np(KB, Ref), { Rel = rel(R, Ref) }.
 rel_part(_, none, rel(R, robot)) --> filler, robot_direction(R), !.
 rel_part(_, none, none) --> [].
-rel_part(KB, S, rel(S, Ref)) --> { S \== none }, filler, ( [to] ; [from] ), !, np(KB, Ref).
+rel_part(KB, S, rel(S, Ref)) --> { S \== none }, filler, ( [to] ; [from] ), np(KB, Ref).
 rel_part(_, S, rel(S, robot)) --> { S \== none }, [].
 
-robot_direction(R) --> ( [on] ; [to] ; [at] ), ( [your] ; [the] ), side(R), opt_side.
+robot_direction(R) --> ( [on] ; [to] ; [at] ), ( [your] ; [the] ), side(R), opt_side, \+ [of].
 robot_direction(front) --> [in, front, of, you].
 robot_direction(behind) --> [behind, you].
 side(left) --> [left].
@@ -273,7 +277,8 @@ eval(KB, Opts, np(_, Mods, Head, Rel), Cands, Info) :-
     ;   Rel = rel(R, robot)
     ->  RelName = R, RefLs = [robot],
         (   robot_xy(KB, Opts, RX, RY) -> true
-        ;   kb_error("\"nearest\" without a reference needs the robot's position", robot) ),
+        ;   format(string(M), "\"~w\" without a reference is relative to the robot: it needs the robot's position", [R]),
+            kb_error(M, robot) ),
         (   Opts.qsr \== true -> Cands = C1
         ;   superlative(_, R) -> superlative_to_point(KB, R, RX, RY, C1, Cands)
         ;   robot_theta(KB, Opts, RT),

@@ -17,7 +17,8 @@ def register(sub: Any, parser_class: type) -> None:
                     "knowledge of a world file or a saved knowledge base, with qualitative spatial "
                     "reasoning. Prints status OK (one entity), NONE or MULTI (the candidates).")
     src = g.add_mutually_exclusive_group(required=True)
-    src.add_argument("--world", help="world file (its map's semantic map is built)")
+    src.add_argument("--world", help="world file (its map's semantic map is built), or a built-in world: "
+                                     "office, home")
     src.add_argument("--kb", help="a knowledge base folder written by KnowledgeBase.save")
     g.add_argument("description", nargs="?", help="the description or command")
     g.add_argument("--batch", help="a file with one description per line; prints one JSON document a line")
@@ -54,7 +55,12 @@ def _ground(args: argparse.Namespace) -> int:
         kb = KnowledgeBase.load(args.kb)
         kb.params = params if (args.t_near or args.t_next) else kb.params
     else:
-        kb = KnowledgeBase.from_world(args.world, domain=args.domain, params=params)
+        from pathlib import Path
+
+        from knowbot.sim import WORLDS, world_path
+
+        world = world_path(args.world) if args.world in WORLDS and not Path(args.world).exists() else args.world
+        kb = KnowledgeBase.from_world(world, domain=args.domain, params=params)
     with kb:
         if args.description is not None:
             g = kb.ground(args.description, robot=robot, qsr=not args.no_qsr)

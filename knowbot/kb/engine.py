@@ -18,7 +18,17 @@ from typing import Any
 
 from knowbot.errors import KnowbotError
 
-PROLOG_DIR = Path(__file__).resolve().parents[2] / "prolog"
+def _prolog_dir() -> Path:
+    """prolog/ of the source tree (editable installs), else the copy installed inside the package."""
+    here = Path(__file__).resolve()
+    for d in (here.parents[2] / "prolog", here.parents[1] / "prolog"):
+        if (d / "knowbot_api.pl").is_file():
+            return d
+    raise KnowbotError(f"the knowledge base's Prolog files (knowbot_api.pl) are not in {here.parents[2] / 'prolog'} "
+                       f"or {here.parents[1] / 'prolog'}: reinstall knowbot")
+
+
+PROLOG_DIR = _prolog_dir()
 
 
 class PrologEngine:

@@ -461,6 +461,9 @@ class KnowledgeBase:
         rest = toks[e:]
         if not rest:
             return
+        if self._call("relation_start", tokens=rest):
+            raise KnowbotError(f"malformed description {text!r}: {' '.join(rest)!r} has no reference "
+                               "that the knowledge base knows", field="description")
         r = self._call("parse", tokens=rest)
         if r is not None and r["span"][0] > 0 and r["span"][1] == len(rest):
             between = rest[: r["span"][0]]

@@ -75,3 +75,25 @@ def test_huric_grounding_experiment(shared_data):
     assert r.summary["frame elements evaluated"] >= 150
     assert r.summary["accuracy with QSR"] >= 0.85
     assert r.summary["outcomes with QSR"].get("wrong", 0) <= 3
+
+
+def test_figure_3_18_full_knowledge_grounds_every_unambiguous_command(tmp_path):
+    from knowbot.experiments.grounding import figure_3_18
+
+    r = figure_3_18(tmp_path, tmp_path, repetitions=1)
+    assert r.summary["unambiguous"] == 50 and r.summary["ambiguous"] == 28 and r.summary["objects"] >= 23
+    assert r.summary["full knowledge, QSR: unambiguous grounded correctly"] == 50
+    assert r.summary["unambiguous not grounded at full knowledge"] == []
+    # without the reasoner only commands whose category has one member can be grounded
+    assert r.summary["full knowledge, no QSR: unambiguous grounded correctly"] < 10
+    rows = r.rows
+    assert rows[0]["unambiguous (QSR)"] == 0 and len(rows) == r.summary["objects"] + 1
+    assert (tmp_path / "figure-3.18.png").stat().st_size > 1000
+
+
+def test_ground_builtin_office_world(run_cli):
+    from knowbot.sim import world_path
+
+    rc, out, err = run_cli("ground", "--world", world_path("office"), "go to the socket near the emergency door", "--json")
+    assert rc == 0, err
+    assert json.loads(out)["entities"] == ["socket13"]

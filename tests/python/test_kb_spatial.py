@@ -158,7 +158,8 @@ def test_thresholds_are_configurable():
     ("", "empty"),
     ("the socket diagonally from the door", "unknown spatial relation 'diagonally from'"),
     ("the one near the door", "previous question"),
-    ("the nearest socket", "robot's position"),
+    ("the nearest socket", "robot.s position"),
+    ("the socket on your left", "robot.s position"),
 ])
 def test_bad_descriptions(text, match):
     with KnowledgeBase() as kb:
@@ -168,3 +169,41 @@ def test_bad_descriptions(text, match):
             kb.ground(text)
         with pytest.raises(KnowbotError):
             kb.ground(None)  # type: ignore[arg-type]
+
+
+def test_relation_without_reference_is_malformed():
+    with KnowledgeBase() as kb:
+        kb.add_instance("s", "Socket", x=0.0, y=0.0)
+        with pytest.raises(KnowbotError, match="malformed"):
+            kb.ground("the socket near")
+        with pytest.raises(KnowbotError, match="malformed"):
+            kb.ground("the socket on the left of the flux capacitor")
+
+
+def test_world_may_contradict_the_domain():
+    """A fridge in the living room (domain: fridges are in kitchens) breaks nothing."""
+    with KnowledgeBase() as kb:
+        kb.add_instance("living_room", "LivingRoom", x=0.0, y=0.0)
+        kb.add_instance("kitchen", "Kitchen", x=20.0, y=0.0)
+        kb.add_instance("fridge1", "Fridge", x=1.0, y=1.0)
+        assert kb.ground("the fridge").entities == ["fridge1"]
+        assert kb.ground("the fridge in the living room").entities == ["fridge1"]
+        assert kb.ground("the fridge in the kitchen").status == "OK"  # no map: the nearest candidate
+
+
+def test_kb_conditions():
+    from knowbot.kb import KBConditions
+
+    with KnowledgeBase() as kb:
+        kb.add_instance("s1", "Socket", x=0.0, y=0.0)
+        kb.add_instance("s2", "Socket", x=5.0, y=0.0)
+        c = KBConditions(kb)
+        assert c.holds("KB_OK") is False and c.holds("Yes") is None
+        c.ground("the socket")
+        assert (c.holds("KB_MULTI"), c.holds("KB_OK"), c.holds("KB_NONE")) == (True, False, False)
+        c.ground("the fridge")
+        assert c.holds("KB_NONE") is True
+        c.memorize("cabinet", x=5.1, y=0.0)
+        assert c.holds("KB_Conflict") is True and c.holds("KB_OK") is False
+        c.memorize("cabinet", x=9.0, y=0.0)
+        assert c.holds("KB_OK") is True
