@@ -30,12 +30,19 @@ target_include_directories(knowbot_gridmap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cp
 target_link_libraries(knowbot_gridmap PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
 target_compile_options(knowbot_gridmap PRIVATE -Wall -Wextra)
 
+add_library(knowbot_petri STATIC
+  cpp/petri/net.cpp
+  cpp/petri/machine.cpp
+  cpp/petri/analysis.cpp)
+target_include_directories(knowbot_petri PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+target_compile_options(knowbot_petri PRIVATE -Wall -Wextra)
+
 # ---- Python extension ------------------------------------------------------------------------
 if(KNOWBOT_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
-  pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp)
-  target_link_libraries(_core PRIVATE knowbot_gridmap)
+  pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp bindings/petri.cpp)
+  target_link_libraries(_core PRIVATE knowbot_gridmap knowbot_petri)
   install(TARGETS _core LIBRARY DESTINATION knowbot)
 endif()
 
@@ -45,6 +52,9 @@ if(KNOWBOT_BUILD_TESTS)
   add_executable(test_gridmap tests/cpp/test_gridmap.cpp)
   target_link_libraries(test_gridmap PRIVATE knowbot_gridmap)
   add_test(NAME gridmap COMMAND test_gridmap)
+  add_executable(test_petri tests/cpp/test_petri.cpp)
+  target_link_libraries(test_petri PRIVATE knowbot_petri)
+  add_test(NAME petri COMMAND test_petri)
 endif()
 
 if(KNOWBOT_BUILD_BENCH)

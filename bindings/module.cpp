@@ -4,9 +4,12 @@
 namespace py = pybind11;
 
 void bind_gridmap(py::module_& m);
+void bind_petri(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "knowbot's C++ core (private: use the knowbot package)";
   auto gridmap = m.def_submodule("gridmap", "Semantic Grid Map and Topological Graph (cpp/gridmap)");
   bind_gridmap(gridmap);
+  auto petri = m.def_submodule("petri", "Petri net token game, plan hierarchy executor, reachability (cpp/petri)");
+  bind_petri(petri);
 }
