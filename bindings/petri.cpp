@@ -77,7 +77,9 @@ void bind_petri(py::module_& m) {
       .def("fire", &TokenGame::fire, py::arg("t"))
       .def("try_fire", &TokenGame::tryFire, py::arg("t"))
       .def_property_readonly("fired_count", &TokenGame::firedCount)
-      .def("set_automatic", &TokenGame::setAutomatic, py::arg("automatic"))
+      .def("set_automatic", [](TokenGame& g, const std::vector<bool>& a) {
+        g.setAutomatic(std::vector<char>(a.begin(), a.end()));
+      }, py::arg("automatic"))
       .def("begin_step", &TokenGame::beginStep)
       .def("advance", &TokenGame::advance)
       .def_property_readonly("steps", &TokenGame::steps)

@@ -12,7 +12,7 @@ Plan text::
 
 Example: ``a; b; <c ? p : (not c) ? q>; {a; b} || {c; d}``. The place after the last item is the goal.
 ``a|N`` runs ``a`` and ``wait_N`` in parallel; whichever ends first interrupts the other (PNPgen's timed
-actions). An action marked ``*`` in a recovery gets the execution rules too.
+actions; when both end in the same step, a join goes on). An action marked ``*`` in a recovery gets the execution rules too.
 
 Execution rules, one per line::
 
@@ -359,6 +359,10 @@ class _Compiler:
             b.arc(h1.exec, ti_act)
             b.arc(h2.output, ti_act)
             b.arc(ti_act, po)
+            both = b.transition("", after=h1.output, row=r + 2)  # both ended in the same step
+            b.arc(h1.output, both)
+            b.arc(h2.output, both)
+            b.arc(both, po)
             site = _Site(a.name, a.name.split("_")[0] or a.name, at, h1.exec, po, wait_exec=h2.exec)
         if a.star or collect is self.sites:
             (self.sites if collect is self.sites else self.starred).append(site)
