@@ -277,10 +277,11 @@ def _set_value(el: XmlElement, tag: str, text: str, indent: str) -> None:
 
 
 def _fmt_count(n: int, old: str | None) -> str:
-    if old is not None and "," in old and _count_or_none(old) == n:
-        return old.strip()
+    """N in the form of the old value: "Default,N" stays "Default,N"."""
     if old is not None and _count_or_none(old) == n:
         return old.strip()
+    if old is not None and "," in old:
+        return old.strip().rsplit(",", 1)[0] + f",{n}"
     return str(n)
 
 
