@@ -546,13 +546,16 @@ class Executor:
             self._write_machine_log()
 
     def _write_machine_log(self) -> None:
-        log = self._machine.take_log()
+        m = self._machine
+        log = m.take_log()
+        offset = self._shared.step - m.steps  # the root's steps and the machine's advance together
         for i in range(0, len(log), 4):
-            _, depth, pi, t = log[i:i + 4]
+            mstep, depth, pi, t = log[i:i + 4]
             prog = self._mprogs[pi]
             s = prog.s
             tr = self._shared.trace
-            base = {"step": self._shared.step, "plan": prog.name, "depth": self.depth + depth}
+            step = mstep + offset if self.parent is None else self._shared.step
+            base = {"step": step, "plan": prog.name, "depth": self.depth + depth}
             tr.write({**base, "event": "fire", "transition": s.transition_key(t), "id": prog.plan.transitions[t].id})
             for a, fn in s.transitions[t].calls:
                 tr.write({**base, "event": fn, "action": a})
