@@ -33,7 +33,7 @@ deps:
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pytest
+	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pytest hypothesis
 
 venv: deps $(PY)
 
@@ -53,7 +53,9 @@ test: build
 	$(PY) -m pytest -q tests/python
 
 bench: build
+	$(PY) -m pip install -q snakes py_trees
 	$$(command -v taskset >/dev/null && echo taskset -c 0) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
+	$$(command -v taskset >/dev/null && echo taskset -c 0) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
 
 clean:
 	rm -rf build out $(VENV)
