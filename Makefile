@@ -49,6 +49,7 @@ demo: build
 	@echo "demo outputs in $(DEMO_OUT)/ (semantic_map.png is the picture)"
 
 test: build
+	@$(PY) -c "import hypothesis" 2>/dev/null || $(PY) -m pip install -q hypothesis
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error
 	$(PY) -m pytest -q tests/python
 

@@ -577,6 +577,9 @@ class Executor:
         end (cleanly: each gets ``interrupt()``)."""
         if max_steps < 0:
             raise KnowbotError(f"max_steps must be at least 0, not {max_steps}")
+        m = self._machine
+        if m is not None and self.parent is None and self._shared.trace is None and self._status is None:
+            return self._run_machine(max_steps)
         t0 = time.perf_counter()
         steps0 = self._shared.step
         fired0 = self._fired_total()
@@ -622,6 +625,25 @@ class Executor:
             if self._shared.trace is not None:
                 self._shared.trace.close()
         return res
+
+    def _run_machine(self, max_steps: int) -> RunResult:
+        """run() of an all-instant hierarchy without a trace: one call into C++ (the lean path)."""
+        t0 = time.perf_counter()
+        m = self._machine
+        s0, f0 = m.steps, m.fired
+        code = m.run(max_steps)
+        steps = m.steps - s0
+        self._shared.step += steps
+        st = m.status
+        status = "goal" if st == 1 else "fail" if st == 2 else "deadlock" if code == 3 else "limit"
+        self._status = status if st else None
+        self._idle = code == 3
+        s = self.program.s
+        keys = s.place_keys
+        mk = m.marking
+        marking = {keys[p]: v for p, v in enumerate(mk) if v}
+        reached = [keys[p] for p, need in s.fails + s.goals if mk[p] >= need]
+        return RunResult(self.name, status, steps, m.fired - f0, marking, reached, time.perf_counter() - t0)
 
     def _deadlocked(self) -> bool:
         if self._machine is not None:
