@@ -109,7 +109,8 @@ class _Program:
                     self.kind[p], self.sub[p], self.call[p] = _SUBPLAN, prog, call
                 continue
             if name in plan.subplans:
-                shared.library.get(name) if shared.library is not None else None
+                if shared.library is not None:
+                    shared.library.get(name)  # raises, saying where it looked
                 raise KnowbotError(f"no sub-plan {name!r}: the plan needs it and there is no plan library",
                                    path=plan.path, field=plan.name)
             f = shared.registry.find(call)
@@ -122,9 +123,6 @@ class _Program:
             else:
                 for p in places:
                     self.call[p] = call
-        for name in plan.subplans:
-            if name not in s.exec_places:
-                continue
         # What each transition needs.
         self.machine_guard = [0] * T
         self.machine_guard_place = [-1] * T

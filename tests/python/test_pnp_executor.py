@@ -114,7 +114,6 @@ def test_action_conditions_and_failures():
     log: list = []
     b = PlanBuilder("f")
     h = b.action("try", b.init)
-    b.fail(b.place("") if False else h.output) if False else None
     failed = b.fail(b.place("broken"))
     b.failure(h, failed)
     b.goal(h.output)
