@@ -33,7 +33,7 @@ deps:
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pyswip pytest
+	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pyswip pytest hypothesis
 
 venv: deps $(PY)
 
@@ -49,14 +49,17 @@ demo: build
 	@echo "demo outputs in $(DEMO_OUT)/ (semantic_map.png is the picture)"
 
 test: build
+	@$(PY) -c "import hypothesis" 2>/dev/null || $(PY) -m pip install -q hypothesis
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error
 	$(PY) -m pytest -q tests/python
 
 PIN := $$(command -v taskset >/dev/null && echo taskset -c 0)
 
 bench: build
+	$(PY) -m pip install -q snakes py_trees
 	$(PIN) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
+	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
 
 clean:
 	rm -rf build out $(VENV)
