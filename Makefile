@@ -47,6 +47,8 @@ build: venv $(VENV)/.built
 demo: build
 	$(VENV)/bin/knowbot map build $(DEMO_MAP) --world $(DEMO_WORLD) --out $(DEMO_OUT)
 	@echo "demo outputs in $(DEMO_OUT)/ (semantic_map.png is the picture)"
+	@echo; echo "grounding commands in the built-in office world (knowbot ground --world office --batch ...):"
+	$(VENV)/bin/knowbot ground --world office --batch examples/office_commands.txt
 
 test: build
 	@$(PY) -c "import hypothesis" 2>/dev/null || $(PY) -m pip install -q hypothesis

@@ -197,10 +197,11 @@ class World:
         """Checks the points against a classified map: inside it, and room tags, people and the robot in
         free space. \\raises KnowbotError naming the entry."""
         p = _Parser(str(self.path) if self.path else "<world>")
-        checks: list[tuple[str, float, float, bool]] = []
+        checks: list[tuple[str, float, float, bool | str]] = []
         checks += [(f"rooms[{k}].at", r.x, r.y, True) for k, r in enumerate(self.rooms)]
         checks += [(f"doors[{k}].at", d.x, d.y, False) for k, d in enumerate(self.doors)]
-        checks += [(f"objects[{k}].pose", o.x, o.y, False) for k, o in enumerate(self.objects)]
+        # an object may stand on occupied pixels (furniture is in SLAM maps), not in unexplored space
+        checks += [(f"objects[{k}].pose", o.x, o.y, "known") for k, o in enumerate(self.objects)]
         checks += [(f"people[{k}].at", q.x, q.y, True) for k, q in enumerate(self.people)]
         if self.robot_pose:
             checks.append(("robot.pose", self.robot_pose[0], self.robot_pose[1], True))
@@ -208,6 +209,11 @@ class World:
             state = metric_map.state_at(x, y)
             if state is None:
                 raise p.error(where, f"({x:g}, {y:g}) is outside the map ({metric_map.extent_text()})")
+            if need_free == "known":
+                if state == "unknown":
+                    raise p.error(where, f"({x:g}, {y:g}) is in unknown space: the map has not seen it "
+                                         "(outside the building?)")
+                continue
             if need_free and state != "free":
                 raise p.error(where, f"({x:g}, {y:g}) is not in free space: the map has {state} space there "
                                      "(inside a wall?)")

@@ -244,3 +244,11 @@ def test_engine_serves_many_threads(kb):
     for th in ts:
         th.join()
     assert not errors and len(results) == 120 and all(results)
+
+
+def test_object_in_unexplored_space_contradicts_the_map(two_rooms):
+    t = two_rooms
+    wp = write_world(t.folder, t.world(rooms=t.tags(), objects=[
+        {"label": "s", "concept": "Socket", "pose": [*t.outside, 0.0], "size": [0.1, 0.1]}]))
+    with pytest.raises(KnowbotError, match=r"objects\[0\]\.pose.*unknown space"):
+        KnowledgeBase.from_world(wp)
