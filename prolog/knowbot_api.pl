@@ -131,6 +131,15 @@ dispatch(ground, Req, Res) :-
         Res = R0.put(_{span: [S, E], np: J})
     ;   Res = null ).
 dispatch(relations, _, Rs) :- relation_names(Rs).
+%   Everything the language layer's lexicon needs: each name of a concept with the concept's top class
+%   (and whether it is a person), each label's words, and the relation phrases.
+dispatch(lexicon, Req, _{names: Ns, labels: Ls, relations: Rs}) :-
+    kb(Req, KB),
+    findall([W, C, T, P], ( KB:word_of(C, Ws), atomic_list_concat(Ws, ' ', W),
+                            ( top_class(KB, C, T) -> true ; T = null ),
+                            ( KB:anc(C, 'Person') -> P = true ; P = false ) ), Ns),
+    findall([W, L, C], ( KB:label_lex(F, R, L), atomic_list_concat([F|R], ' ', W), KB:inst(L, C) ), Ls),
+    findall([W, R], ( kb_spatial:rel_phrase(Ws, R), atomic_list_concat(Ws, ' ', W) ), Rs).
 dispatch(relation_start, Req, B) :-
     atoms(Req.tokens, Ts), ( starts_relation(Ts) -> B = true ; B = false ).
 dispatch(stats, Req, _{instances: NI, cells: NC, concepts: NK}) :-
