@@ -41,6 +41,9 @@ MANNER = ("slowly", "quickly", "fast", "carefully", "gently", "slow", "quietly",
 PARTICLES = ("on", "off", "up", "down", "left", "right", "around", "back", "over")
 
 
+_PREP_CACHE: dict[tuple[str, ...], frozenset[tuple[str, ...]]] = {}
+
+
 @dataclass(frozen=True)
 class Role:
     """A frame element the rule can fill."""
@@ -52,8 +55,11 @@ class Role:
     words: tuple[str, ...] = ()  # for "part": the particles
     slot: str | None = None  # roles sharing a slot exclude each other (Closure: portal or object)
 
-    def prep_tuples(self) -> list[tuple[str, ...]]:
-        return [tuple(p.split()) for p in self.preps]
+    def prep_tuples(self) -> frozenset[tuple[str, ...]]:
+        got = _PREP_CACHE.get(self.preps)
+        if got is None:
+            got = _PREP_CACHE[self.preps] = frozenset(tuple(p.split()) for p in self.preps)
+        return got
 
 
 @dataclass(frozen=True)

@@ -66,7 +66,8 @@ class Lexicon:
         toks = tuple(words.lower().split()) if isinstance(words, str) else tuple(words)
         if not toks:
             return
-        for t in {toks, toks[:-1] + (_plural(toks[-1]),)}:
+        forms = {toks} if toks[-1].endswith("s") else {toks, toks[:-1] + (_plural(toks[-1]),)}
+        for t in forms:
             e = self.entries.setdefault(t, Entry())
             if concept:
                 e.concepts.add(concept)

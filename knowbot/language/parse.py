@@ -56,6 +56,21 @@ ROBOT_DIRECTION = [tuple(p.split()) for p in ("on the left", "on the right", "on
                                               "on the left side", "on the right side")]
 
 
+def _index(phrases: Iterable[tuple[str, ...]]) -> dict[str, list[tuple[str, ...]]]:
+    """Phrases by their first word, longest first."""
+    out: dict[str, list[tuple[str, ...]]] = {}
+    for ph in phrases:
+        out.setdefault(ph[0], []).append(ph)
+    for v in out.values():
+        v.sort(key=len, reverse=True)
+    return out
+
+
+FILLER_INDEX = _index(FILLERS)
+PRONOUN_LIST = sorted(((tuple(w.split()), frozenset(c)) for w, c in PRONOUNS.items()), key=lambda x: -len(x[0]))
+POLITE_SORTED = sorted(POLITE, key=len, reverse=True)
+
+
 def tokenize(text: str) -> list[str]:
     """Lower-case words; "vittorio's" is "vittorio 's" (as HuRIC tokenises)."""
     if not isinstance(text, str):
@@ -112,12 +127,9 @@ class Parser:
         # couch"); "with" attaches to the verb ("go there with the bottle")
         self.attach_preps = (set(lexicon.relations) - {("with",)}) | {("of",), ("from",), ("in",), ("on",), ("at",),
                                                                       ("near",), ("under",), ("inside",), ("by",)}
-        self._lu: dict[str, list[tuple[tuple[str, ...], FrameRule]]] = {}
-        for r in self.grammar.rules:
-            for lu in r.lu_tuples():
-                if lu and lu[0]:
-                    self._lu.setdefault(lu[0], []).append((lu, r))
-        self.verbs = set(self._lu)
+        self.prep_index = _index(self.role_preps)
+        self.attach_index = _index(self.attach_preps)
+        self.verbs = {lu[0] for r in self.grammar.rules for lu in r.lu_tuples() if lu and lu[0]}
 
     # ---- public ----------------------------------------------------------------------------------
     def parse(self, utterance: str | Sequence[str], grammars: Iterable[str] = ("command",)) -> list[Frame]:
@@ -146,6 +158,18 @@ class _Run:
         self.p, self.t, self.n = p, toks, len(toks)
         self.rules = p.grammar.active(grammars)
         self.np_cache: dict[int, list[NP]] = {}
+        self.chunk_cache: dict[int, list[Chunk]] = {}
+        self.lu_index: dict[str, list[tuple[tuple[str, ...], FrameRule]]] = {}
+        self.empty_lu: list[FrameRule] = []
+        self.copulas: list[tuple[tuple[str, ...], FrameRule]] = []
+        for r in self.rules:
+            for lu in r.lu_tuples():
+                if r.copula:
+                    self.copulas.append((lu, r))
+                elif lu == ("",):
+                    self.empty_lu.append(r)
+                else:
+                    self.lu_index.setdefault(lu[0], []).append((lu, r))
         # words that start a clause: the first words of the active rules' lexical units
         self.verbs = {lu[0] for r in self.rules for lu in r.lu_tuples() if lu and lu[0]}
 
@@ -171,7 +195,7 @@ class _Run:
         moved = True
         while moved and i < self.n:
             moved = False
-            for p in sorted(POLITE, key=len, reverse=True):
+            for p in POLITE_SORTED:
                 if tuple(self.t[i:i + len(p)]) == p:
                     if "you" in p and len(p) <= 3 and p[0] in ("could", "can", "would", "will"):
                         agent = i + p.index("you")
@@ -219,26 +243,25 @@ class _Run:
 
     def frames_in(self, start: int, end: int, agent: int | None) -> list[Frame]:
         out = []
-        for rule in self.rules:
-            for lu in rule.lu_tuples():
-                if rule.copula:
-                    out += self.copula_frames(rule, lu, start, end)
+        for rule in self.empty_lu:
+            f = self.fill(rule, start, end, start, (start, start - 1), "", agent, skipped=0)
+            if f:
+                out.append(f)
+        for lu, rule in self.copulas:
+            out += self.copula_frames(rule, lu, start, end)
+        # the lexical unit, after at most two skipped words ("go find the book")
+        done: set[int] = set()
+        for k in range(start, min(start + 3, end)):
+            for lu, rule in self.lu_index.get(self.t[k], ()):
+                if id(rule) in done or tuple(self.t[k:k + len(lu)]) != lu:
                     continue
-                if lu == ("",):
-                    f = self.fill(rule, start, end, start, (start, start - 1), "", agent, skipped=0)
-                    if f:
-                        out.append(f)
-                    continue
-                # the lexical unit, after at most two skipped words ("go find the book")
-                for k in range(start, min(start + 3, end)):
-                    if tuple(self.t[k:k + len(lu)]) == lu:
-                        skipped = k - start
-                        f = self.fill(rule, k + len(lu), end, start, (k, k + len(lu) - 1), " ".join(lu), agent,
-                                      skipped=skipped)
-                        if f:
-                            f.score += 0.5 * (len(lu) - 1) - 1.0 * skipped
-                            out.append(f)
-                        break
+                done.add(id(rule))
+                skipped = k - start
+                f = self.fill(rule, k + len(lu), end, start, (k, k + len(lu) - 1), " ".join(lu), agent,
+                              skipped=skipped)
+                if f:
+                    f.score += 0.5 * (len(lu) - 1) - 1.0 * skipped
+                    out.append(f)
         return out
 
     def copula_frames(self, rule: FrameRule, lu: tuple[str, ...], start: int, end: int) -> list[Frame]:
@@ -291,13 +314,15 @@ class _Run:
                 return memo[key]
             res: tuple[float, tuple] = (float("-inf"), ())
             # leave out a word (fillers cost little)
-            for fl in FILLERS:
+            for fl in FILLER_INDEX.get(self.t[k], ()):
                 if tuple(self.t[k:k + len(fl)]) == fl:
                     s, rest = best(k + len(fl), filled)
                     res = max(res, (s - 0.2 * len(fl), rest), key=lambda x: x[0])
             s, rest = best(k + 1, filled)
             res = max(res, (s - 1.5, rest), key=lambda x: x[0])
-            for ch in self.chunks(k, end):
+            for ch in self.chunks(k):
+                if ch.end > end:
+                    continue
                 # the chunk to a role, or left out as a whole
                 for role in roles:
                     bit = 1 << names.index(role.slot or role.name)
@@ -351,20 +376,23 @@ class _Run:
         return False
 
     # ---- chunks -------------------------------------------------------------------------------------
-    def chunks(self, k: int, end: int) -> list[Chunk]:
+    def chunks(self, k: int) -> list[Chunk]:
+        got = self.chunk_cache.get(k)
+        if got is not None:
+            return got
         out = []
         w = self.t[k]
         if w in MANNER:
             out.append(Chunk("adv", k, k + 1))
-        out.append(Chunk("part", k, k + 1)) if w.isalpha() else None
+        if w.isalpha():
+            out.append(Chunk("part", k, k + 1))
         for np in self.nps(k):
-            if np.end <= end:
-                out.append(Chunk("np", np.start, np.end, np))
-        for prep in self.p.role_preps:
+            out.append(Chunk("np", np.start, np.end, np))
+        for prep in self.p.prep_index.get(w, ()):
             if tuple(self.t[k:k + len(prep)]) == prep:
                 for np in self.nps(k + len(prep)):
-                    if np.end <= end:
-                        out.append(Chunk("pp", k, np.end, np))
+                    out.append(Chunk("pp", k, np.end, np))
+        self.chunk_cache[k] = out
         return out
 
     def nps(self, i: int) -> list[NP]:
@@ -393,7 +421,7 @@ class _Run:
         for d in ROBOT_DIRECTION:
             if tuple(self.t[e:e + len(d)]) == d and (e + len(d) >= self.n or self.t[e + len(d)] != "of"):
                 res.append((e + len(d), len(d)))
-        for prep in self.p.attach_preps:
+        for prep in self.p.attach_index.get(self.t[e], ()):
             if tuple(self.t[e:e + len(prep)]) == prep:
                 for np in self.base_nps(e + len(prep)):
                     for end, att in self.tails(np.end, depth + 1):
@@ -412,10 +440,9 @@ class _Run:
         out: list[NP] = []
         if i >= n:
             return out
-        for w in sorted(PRONOUNS, key=lambda x: -len(x.split())):
-            ws = tuple(w.split())
-            if tuple(t[i:i + len(ws)]) == ws:
-                out.append(NP(i, i + len(ws), i + len(ws) - 1, frozenset(PRONOUNS[w]), False, 0))
+        for ws, cls in PRONOUN_LIST:
+            if t[i] == ws[0] and tuple(t[i:i + len(ws)]) == ws:
+                out.append(NP(i, i + len(ws), i + len(ws) - 1, cls, False, 0))
         j = i
         if j < n and t[j] in DETS:
             j += 1

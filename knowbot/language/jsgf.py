@@ -1,0 +1,105 @@
+"""JSGF export of the grammars, for the speech recogniser (pocketsphinx's JSGF search).
+
+Each frame rule becomes a JSGF rule: its lexical units, then its roles in order (optional, except the
+first role it needs); a noun phrase is ``[determiner] [adjective] name [attachment]`` with the names of
+the classes the role accepts, taken from the lexicon, and one level of attached phrase ("the socket near
+the door"), so the grammar stays finite. The recogniser's text is then parsed by the text parser, which
+gives the frames.
+"""
+from __future__ import annotations
+
+import re
+from typing import Iterable
+
+from knowbot.language.grammar import GRAMMARS, FrameRule, Grammar, Role
+from knowbot.language.lexicon import AREA, OBJECT, PERSON, STRUCTURE, Lexicon
+from knowbot.language.parse import ADJECTIVES, COLOURS
+
+_WORD = re.compile(r"^[a-z][a-z0-9'-]*$")
+DETERMINERS = ("the", "a", "an", "this", "that", "my", "your", "some", "any")
+ATTACH = ("of", "near", "next to", "close to", "in", "on", "at", "behind", "in front of", "on the left of",
+          "on the right of", "to the left of", "to the right of", "beside", "under", "far from",
+          "nearest to", "closest to")
+POLITE = ("please", "robot", "could you", "can you", "would you", "could you please", "can you please",
+          "robot please", "please robot")
+
+
+def _alt(items: Iterable[str], known: set[str] | None = None) -> str:
+    items = sorted({i for i in items if i and all(_WORD.match(w) and (known is None or w in known)
+                                                  for w in i.split())})
+    return "(" + " | ".join(items) + ")" if items else "<VOID>"
+
+
+def _classes(role: Role) -> tuple[str, ...]:
+    cl = role.classes if role.classes is not None else {AREA, OBJECT, STRUCTURE, PERSON}
+    return tuple(sorted(cl))
+
+
+def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: str | None = None,
+            grammar: Grammar | None = None, known: set[str] | None = None) -> str:
+    """One JSGF grammar for the rules of the given grammar sets; its public rule is ``<utterance>``.
+    ``known``: the recogniser's words; names with other words are left out."""
+    gs = tuple(grammars)
+    for g in gs:
+        if g not in GRAMMARS:
+            from knowbot.errors import KnowbotError
+
+            raise KnowbotError(f"no grammar {g!r} (grammars: {', '.join(GRAMMARS)})", field="grammar")
+    rules = (grammar or Grammar()).active(gs)
+    name = name or "_".join(gs)
+    lines = ["#JSGF V1.0;", f"grammar {name};", ""]
+    nouns = {c: lexicon.phrases([c]) for c in (AREA, OBJECT, STRUCTURE, PERSON)}
+    for c, words in nouns.items():
+        lines.append(f"<noun_{c.lower()}> = {_alt(words, known)};")
+    lines.append(f"<det> = {_alt(DETERMINERS, known)};")
+    lines.append(f"<adj> = {_alt(sorted(set(COLOURS) | {'big', 'small', 'large', 'little', 'tall', 'nearest', 'closest'}), known)};")
+    lines.append("<noun_any> = " + " | ".join(f"<noun_{c.lower()}>" for c in nouns) + ";")
+    lines.append(f"<attach> = {_alt(ATTACH, known)} [<det>] <noun_any>;")
+    used_np: set[tuple[str, ...]] = set()
+    bodies = []
+    for k, rule in enumerate(rules):
+        parts = [_alt((lu for lu in rule.lus if lu), known)] if any(rule.lus) else []
+        needed = next((r for r in rule.roles if r.name in rule.needs and r.kind != "agent"), None)
+        start_roles = [r for r in rule.roles if r.kind != "agent"]
+        if rule.copula and start_roles:
+            subj = start_roles[0]
+            used_np.add(_classes(subj))
+            parts = [f"(<np_{'_'.join(c.lower() for c in _classes(subj))}> | this | that | it)"] + parts
+            start_roles = start_roles[1:]
+        for role in start_roles:
+            item = _role(role, used_np, known)
+            parts.append(item if role is needed else f"[{item}]")
+        rname = f"r{k}_{rule.frame.lower()}"
+        lines.append(f"<{rname}> = {' '.join(parts) if parts else '<VOID>'};")
+        bodies.append(f"<{rname}>")
+    for cls in sorted(used_np):
+        key = "_".join(c.lower() for c in cls)
+        lines.append(f"<np_{key}> = [<det>] [<adj>] (" + " | ".join(f"<noun_{c.lower()}>" for c in cls) + ") [<attach>];")
+    lines.append(f"<polite> = {_alt(POLITE, known)};")
+    lines.append("public <utterance> = [<polite>] (" + " | ".join(bodies) + ") [please];")
+    return "\n".join(lines) + "\n"
+
+
+def _role(role: Role, used_np: set, known: set[str] | None) -> str:
+    if role.kind in ("adv", "part"):
+        return _alt(role.words, known)
+    cls = _classes(role)
+    used_np.add(cls)
+    np = f"<np_{'_'.join(c.lower() for c in cls)}>"
+    if role.kind == "np":
+        return np if role.name not in ("Beneficiary", "Recipient") else f"(me | us | him | her | {np})"
+    preps = _alt(role.preps, known)
+    if role.kind == "np|pp":
+        return f"([{preps}] {np})"
+    return f"({preps} {np})"
+
+
+def command_grammar(lexicon: Lexicon | None = None, grammars: Iterable[str] = ("command",),
+                    known: set[str] | None = None) -> str:
+    """The JSGF of the command grammar (and any context grammars), on the default domain's lexicon;
+    ``known``: only names made of these words (the recogniser's dictionary)."""
+    if lexicon is None:
+        from knowbot.language.parse import default_parser
+
+        lexicon = default_parser().lexicon
+    return to_jsgf(lexicon, grammars, known=known)
