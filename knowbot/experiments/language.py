@@ -103,3 +103,101 @@ def huric(data: Path, out: Path | None) -> ExperimentResult:
 
         (out / "huric-errors.json").write_text(json.dumps(errors, indent=1))
     return res
+
+
+def corpus_path() -> Path:
+    return Path(__file__).resolve().parents[1] / "language" / "data" / "commands.yaml"
+
+
+def load_corpus(path: Path | None = None) -> list[dict]:
+    import yaml
+
+    path = path or corpus_path()
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as e:
+        raise KnowbotError(f"cannot read the command corpus ({e})", path=str(path)) from None
+    cmds = doc.get("commands") if isinstance(doc, dict) else None
+    if not isinstance(cmds, list):
+        raise KnowbotError("a corpus is a mapping with a list 'commands'", path=str(path))
+    return cmds
+
+
+def recognition_scores(items: Iterable[tuple[dict, list[Any]]]) -> dict[str, float]:
+    """Action Recognition (the right frame) and Full Command Recognition (the frame and all its
+    elements, type and words, right) as precision / recall / F1 over the corpus (thesis Table 3.5)."""
+    ar, fc = Counter(), Counter()
+    for cmd, frames in items:
+        gold = cmd["frames"]
+        g_names = Counter(g["name"] for g in gold)
+        p_names = Counter(f.name for f in frames)
+        tp = sum((g_names & p_names).values())
+        ar.update(tp=tp, fp=sum(p_names.values()) - tp, fn=sum(g_names.values()) - tp)
+        g_full = Counter((g["name"], tuple(sorted((e["type"], e["text"]) for e in g["elements"]))) for g in gold)
+        p_full = Counter((f.name, tuple(sorted((e.type, e.text) for e in f.elements))) for f in frames)
+        tp = sum((g_full & p_full).values())
+        fc.update(tp=tp, fp=sum(p_full.values()) - tp, fn=sum(g_full.values()) - tp)
+    out = {}
+    for name, c in (("action", ar), ("full command", fc)):
+        p, r, f = prf(c["tp"], c["fp"], c["fn"])
+        out.update({f"{name} precision": 100 * p, f"{name} recall": 100 * r, f"{name} F1": 100 * f})
+    return out
+
+
+THESIS_3_5 = {"WER": 0.258, "action F1": 84.82, "full command F1": 71.51}
+
+
+@register("table-3.5", "Table 3.5: action and full command recognition on text and on speech")
+def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int | None = None) -> ExperimentResult:
+    from knowbot.language.grammar import active_grammars
+    from knowbot.language.parse import default_parser, tokenize
+
+    cmds = load_corpus()[:limit] if limit else load_corpus()
+    parser = default_parser()
+
+    def parse_text(text: str, context: str) -> list[Any]:
+        return parser.parse(text, active_grammars([context] if context != "command" else []))
+
+    rows = []
+    text_items = [(c, parse_text(c["text"], c["context"])) for c in cmds]
+    s = recognition_scores(text_items)
+    rows.append({"input": "text", "WER": None, **{k: s[k] for k in ("action precision", "action recall",
+                 "action F1", "full command precision", "full command recall", "full command F1")}})
+    notes = [f"corpus: {len(cmds)} commands (knowbot/language/data/commands.yaml, tools/make_corpus.py)"]
+    errors = [{"text": c["text"], "gold": c["frames"], "parsed": [f.to_dict() for f in fs]}
+              for c, fs in text_items if recognition_scores([(c, fs)])["full command F1"] < 100]
+    if speech:
+        try:
+            from knowbot.experiments.speech import speech_run, wer  # the speech half (issue #5)
+        except ImportError:
+            speech_run = None
+            notes.append("speech: knowbot.experiments.speech is not available in this build")
+        if speech_run is not None:
+            from knowbot.language.jsgf import command_grammar
+
+            for voice, noise in (("en-us", None), ("en-gb", None), ("en-us", 10), ("en-gb", 10)):
+                res = speech_run([c["text"] for c in cmds], command_grammar(grammars=("command", "categorize",
+                                 "confirm", "which_place")), voices=(voice,), noise_db=(noise,))
+                hyps = [r[3] for r in res]
+                items = [(c, parse_text(h, c["context"])) for c, h in zip(cmds, hyps)]
+                s = recognition_scores(items)
+                rows.append({"input": f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean"),
+                             "WER": wer([c["text"] for c in cmds], hyps),
+                             **{k: s[k] for k in ("action precision", "action recall", "action F1",
+                                                  "full command precision", "full command recall",
+                                                  "full command F1")}})
+    rows.append({"input": "thesis (speech)", "WER": THESIS_3_5["WER"], "action F1": THESIS_3_5["action F1"],
+                 "full command F1": THESIS_3_5["full command F1"]})
+    res = ExperimentResult(
+        "table-3.5", "Table 3.5: action recognition and full command recognition (P / R / F1, %)",
+        ["input", "WER", "action precision", "action recall", "action F1", "full command precision",
+         "full command recall", "full command F1"], rows,
+        summary={"commands": len(cmds), "text errors": len(errors)},
+        reference="thesis Table 3.5 (speech, its own corpus): WER 0.258, action F1 84.82, full command F1 71.51",
+        notes=notes + ["each command is parsed with the command grammar plus its context's grammar",
+                       "full command: the frame and every element (type and words) right"])
+    if out:
+        import json
+
+        (out / "table-3.5-text-errors.json").write_text(json.dumps(errors, indent=1))
+    return res

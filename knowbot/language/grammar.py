@@ -25,7 +25,7 @@ PEOPLE = frozenset({PERSON})
 # prepositions (tuples of words) introducing the elements
 GOAL_PREPS = ("to", "into", "towards", "toward", "near", "in", "inside", "in front of", "behind", "next to",
               "close to", "beside", "by", "at", "onto", "on", "up to", "over to", "back to", "near to",
-              "closer to", "far from", "to the left of", "to the right of", "on the left of",
+              "closer to", "far from", "nearest to", "closest to", "to the left of", "to the right of", "on the left of",
               "on the right of", "at the left of", "at the right of", "under", "in the direction of")
 DIRECTIONAL_PREPS = ("to", "into", "towards", "toward", "up to", "over to", "back to", "onto", "in the direction of")
 PLACE_PREPS = ("on", "onto", "in", "into", "inside", "on top of", "near", "next to", "close to", "beside",

@@ -22,6 +22,7 @@ from knowbot.language.grammar import GRAMMARS, MANNER, FrameRule, Grammar, Role
 from knowbot.language.lexicon import AREA, OBJECT, PERSON, STRUCTURE, Lexicon
 
 MAX_TOKENS = 60
+SKIP = 3.5  # a word left out costs more than a role gains: no role is filled by jumping over words
 _TOKEN = re.compile(r"[a-z0-9]+(?:[-'][a-z0-9]+)*|'s")
 
 DETS = {"the", "a", "an", "some", "any", "this", "that", "these", "those", "my", "your", "his", "her", "our",
@@ -166,10 +167,12 @@ class _Run:
             for lu in r.lu_tuples():
                 if r.copula:
                     self.copulas.append((lu, r))
-                elif lu == ("",):
+                elif not lu or lu == ("",):
                     self.empty_lu.append(r)
                 else:
                     self.lu_index.setdefault(lu[0], []).append((lu, r))
+        for v in self.lu_index.values():  # the longest lexical unit of a rule first
+            v.sort(key=lambda x: -len(x[0]))
         # words that start a clause: the first words of the active rules' lexical units
         self.verbs = {lu[0] for r in self.rules for lu in r.lu_tuples() if lu and lu[0]}
 
@@ -260,7 +263,7 @@ class _Run:
                 f = self.fill(rule, k + len(lu), end, start, (k, k + len(lu) - 1), " ".join(lu), agent,
                               skipped=skipped)
                 if f:
-                    f.score += 0.5 * (len(lu) - 1) - 1.0 * skipped
+                    f.score += 1.0 * len(lu) - 1.0 * skipped
                     out.append(f)
         return out
 
@@ -319,7 +322,7 @@ class _Run:
                     s, rest = best(k + len(fl), filled)
                     res = max(res, (s - 0.2 * len(fl), rest), key=lambda x: x[0])
             s, rest = best(k + 1, filled)
-            res = max(res, (s - 1.5, rest), key=lambda x: x[0])
+            res = max(res, (s - SKIP, rest), key=lambda x: x[0])
             for ch in self.chunks(k):
                 if ch.end > end:
                     continue
@@ -349,14 +352,17 @@ class _Run:
         if agent is not None and any(r.kind == "agent" for r in rule.roles):
             els.append(self.element("Agent", agent, agent + 1, agent))
         els.sort(key=lambda e: e.first)
-        return Frame(rule.frame, lu, lu_span, els, score + pre_score, rule.grammar)
+        bonus = 0.5 if rule.grammar != "command" else 0.0  # the grammar the context place asks for
+        return Frame(rule.frame, lu, lu_span, els, score + pre_score + bonus, rule.grammar)
 
     def element(self, type_: str, start: int, end: int, head: int) -> FrameElement:
         return FrameElement(type_, " ".join(self.t[start:end]), start, end - 1, head)
 
     def class_ok(self, role: Role, classes: frozenset[str]) -> bool:
-        if role.classes is None or "unknown" in classes:
+        if role.classes is None:
             return True
+        if "unknown" in classes:  # an unknown word may name anything but the person something is for
+            return not role.first
         if PERSON in classes and PERSON not in role.classes:
             return bool((classes - {PERSON, OBJECT}) & role.classes)
         return bool(classes & role.classes)

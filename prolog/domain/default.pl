@@ -104,6 +104,7 @@ c('Fan', 'Appliance', ["fan"]).
 c('Device', 'Object', ["device", "gadget"]).          abstract('Device').
 c('Television', 'Device', ["television", "tv", "telly", "flat screen"]).
 c('Radio', 'Device', ["radio"]).
+c('RemoteControl', 'Device', ["remote", "remote control"]).
 c('Recorder', 'Device', ["recorder", "dvd", "dvd player"]).
 c('Console', 'Device', ["console", "game console"]).
 c('Computer', 'Device', ["computer", "pc", "personal computer", "macintosh", "pocketpc"]).
