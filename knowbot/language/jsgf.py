@@ -2,8 +2,9 @@
 
 Each frame rule becomes a JSGF rule: its lexical units, then its roles in order (optional, except the
 first role it needs); a noun phrase is ``[determiner] [adjective] name [attachment]`` with the names of
-the classes the role accepts, taken from the lexicon, and one level of attached phrase ("the socket near
-the door"), so the grammar stays finite. The recogniser's text is then parsed by the text parser, which
+the classes the role accepts, taken from the lexicon (singular names), and one attached phrase at the end
+of the utterance ("the socket near the door"): pocketsphinx expands every rule reference, so the network
+stays small. The recogniser's text is then parsed by the text parser, which
 gives the frames.
 """
 from __future__ import annotations
@@ -48,7 +49,7 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
     rules = (grammar or Grammar()).active(gs)
     name = name or "_".join(gs)
     lines = ["#JSGF V1.0;", f"grammar {name};", ""]
-    nouns = {c: lexicon.phrases([c]) for c in (AREA, OBJECT, STRUCTURE, PERSON)}
+    nouns = {c: lexicon.phrases([c], plurals=False) for c in (AREA, OBJECT, STRUCTURE, PERSON)}
     for c, words in nouns.items():
         lines.append(f"<noun_{c.lower()}> = {_alt(words, known)};")
     lines.append(f"<det> = {_alt(DETERMINERS, known)};")
@@ -74,9 +75,11 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
         bodies.append(f"<{rname}>")
     for cls in sorted(used_np):
         key = "_".join(c.lower() for c in cls)
-        lines.append(f"<np_{key}> = [<det>] [<adj>] (" + " | ".join(f"<noun_{c.lower()}>" for c in cls) + ") [<attach>];")
+        lines.append(f"<np_{key}> = [<det>] [<adj>] (" + " | ".join(f"<noun_{c.lower()}>" for c in cls) + ");")
     lines.append(f"<polite> = {_alt(POLITE, known)};")
-    lines.append("public <utterance> = [<polite>] (" + " | ".join(bodies) + ") [please];")
+    # pocketsphinx expands every rule reference: one attached phrase at the end of the utterance keeps
+    # the grammar's network small ("go to the socket | near the emergency door")
+    lines.append("public <utterance> = [<polite>] (" + " | ".join(bodies) + ") [<attach>] [please];")
     return "\n".join(lines) + "\n"
 
 

@@ -35,6 +35,7 @@ class Lexicon:
         self.entries: dict[tuple[str, ...], Entry] = {}
         self.first: dict[str, int] = {}  # first word -> longest entry starting with it
         self.relations: dict[tuple[str, ...], str] = {}
+        self.plural_forms: set[tuple[str, ...]] = set()
         self.version = 0
 
     @classmethod
@@ -66,7 +67,13 @@ class Lexicon:
         toks = tuple(words.lower().split()) if isinstance(words, str) else tuple(words)
         if not toks:
             return
-        forms = {toks} if toks[-1].endswith("s") else {toks, toks[:-1] + (_plural(toks[-1]),)}
+        forms = {toks}
+        if not toks[-1].endswith("s"):
+            plural = toks[:-1] + (_plural(toks[-1]),)
+            forms.add(plural)
+            if plural not in self.entries:
+                self.plural_forms.add(plural)
+        self.plural_forms.discard(toks)
         for t in forms:
             e = self.entries.setdefault(t, Entry())
             if concept:
@@ -92,10 +99,12 @@ class Lexicon:
         """Every single word of the lexicon (for the recogniser's dictionary)."""
         return {w for t in self.entries for w in t}
 
-    def phrases(self, classes: Iterable[str] | None = None) -> list[str]:
-        """The names whose classes meet ``classes`` (all names without it), as texts."""
+    def phrases(self, classes: Iterable[str] | None = None, *, plurals: bool = True) -> list[str]:
+        """The names whose classes meet ``classes`` (all names without it), as texts; ``plurals=False``
+        leaves out the plurals the lexicon made."""
         want = set(classes) if classes is not None else None
-        return sorted(" ".join(t) for t, e in self.entries.items() if want is None or e.classes & want)
+        return sorted(" ".join(t) for t, e in self.entries.items()
+                      if (want is None or e.classes & want) and (plurals or t not in self.plural_forms))
 
 
 def _plural(w: str) -> str:

@@ -133,13 +133,28 @@ class Parser:
         self.verbs = {lu[0] for r in self.grammar.rules for lu in r.lu_tuples() if lu and lu[0]}
 
     # ---- public ----------------------------------------------------------------------------------
+    def learn(self, words: str, *, concept: str | None = None, label: str | None = None,
+              classes: Iterable[str] | None = None) -> None:
+        """A word or label the robot has just learned ("fridge_big", a user's word for a concept) joins
+        the lexicon: the next utterance can use it. ``classes`` default to the concept's."""
+        if not isinstance(words, str) or not tokenize(words):
+            raise KnowbotError(f"a word to learn is a non-empty text, not {words!r}", field="words")
+        cls = set(classes) if classes is not None else (self.lexicon.classes_of_concept(concept) if concept else set())
+        self.lexicon.add(tokenize(words), concept=concept, label=label, classes=cls or {OBJECT})
+
     def parse(self, utterance: str | Sequence[str], grammars: Iterable[str] = ("command",)) -> list[Frame]:
         """The best interpretation: one frame per clause, in order ([] when nothing parses)."""
         return [alts[0] for alts in self.parse_ranked(utterance, grammars) if alts]
 
     def parse_ranked(self, utterance: str | Sequence[str], grammars: Iterable[str] = ("command",)) -> list[list[Frame]]:
         """For each clause, its frames, best first."""
-        toks = tokenize(utterance) if isinstance(utterance, str) else [t.lower() for t in utterance]
+        if isinstance(utterance, str):
+            toks = tokenize(utterance)
+        elif isinstance(utterance, (list, tuple)) and all(isinstance(t, str) for t in utterance):
+            toks = [t.lower() for t in utterance]
+        else:
+            raise KnowbotError(f"an utterance is a text or a list of words, not {type(utterance).__name__}",
+                               field="utterance")
         if len(toks) > MAX_TOKENS:
             raise KnowbotError(f"the utterance has {len(toks)} words; at most {MAX_TOKENS} are parsed",
                                field="utterance")
@@ -253,18 +268,20 @@ class _Run:
         for lu, rule in self.copulas:
             out += self.copula_frames(rule, lu, start, end)
         # the lexical unit, after at most two skipped words ("go find the book")
-        done: set[int] = set()
+        done: set[int] = set()  # a rule is tried where its lexical unit first occurs, with each unit there
         for k in range(start, min(start + 3, end)):
+            here = set()
             for lu, rule in self.lu_index.get(self.t[k], ()):
                 if id(rule) in done or tuple(self.t[k:k + len(lu)]) != lu:
                     continue
-                done.add(id(rule))
+                here.add(id(rule))
                 skipped = k - start
                 f = self.fill(rule, k + len(lu), end, start, (k, k + len(lu) - 1), " ".join(lu), agent,
                               skipped=skipped)
                 if f:
                     f.score += 1.0 * len(lu) - 1.0 * skipped
                     out.append(f)
+            done |= here
         return out
 
     def copula_frames(self, rule: FrameRule, lu: tuple[str, ...], start: int, end: int) -> list[Frame]:

@@ -1,0 +1,167 @@
+"""Grammars, frames, the lexicon from the taxonomy, contexts, JSGF, and ``knowbot parse``."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from knowbot.errors import KnowbotError
+from knowbot.language import Parser, active_grammars, command_grammar, default_parser, tokenize
+from knowbot.language.lexicon import Lexicon
+
+
+@pytest.fixture(scope="module")
+def p():
+    return default_parser()
+
+
+def frames(p, text, contexts=()):
+    return [(f.name, [(e.type, e.text) for e in f.elements]) for f in p.parse(text, active_grammars(contexts))]
+
+
+@pytest.mark.parametrize("text, want", [
+    ("go to the kitchen", [("Motion", [("Goal", "to the kitchen")])]),
+    ("robot, could you please go to the socket near the emergency door",
+     [("Motion", [("Goal", "to the socket near the emergency door")])]),
+    ("bring me the bottle", [("Bringing", [("Beneficiary", "me"), ("Theme", "the bottle")])]),
+    ("take the book to the bedroom", [("Bringing", [("Theme", "the book"), ("Goal", "to the bedroom")])]),
+    ("take the bottle near the fridge", [("Taking", [("Theme", "the bottle near the fridge")])]),
+    ("find a bottle in the kitchen", [("Locating", [("Sought_entity", "a bottle"), ("Ground", "in the kitchen")])]),
+    ("look for my phone", [("Locating", [("Sought_entity", "for my phone")])]),
+    ("put the book on the table in the dining room",
+     [("Placing", [("Theme", "the book"), ("Goal", "on the table in the dining room")])]),
+    ("follow me slowly", [("Cotheme", [("Cotheme", "me"), ("Manner", "slowly")])]),
+    ("turn on the light", [("Change_operational_state", [("Operational_state", "on"), ("Device", "the light")])]),
+    ("turn left", [("Change_direction", [("Direction", "left")])]),
+    ("close the door", [("Closure", [("Container_portal", "the door")])]),
+    ("open the box", [("Closure", [("Containing_object", "the box")])]),
+    ("look at me", [("Perception_active", [("Phenomenon", "at me")])]),
+    ("get the phone and take it to the bathroom",
+     [("Taking", [("Theme", "the phone")]), ("Bringing", [("Theme", "it"), ("Goal", "to the bathroom")])]),
+    ("memorize", [("Memorize", [])]),
+    ("forget the cabinet near the desk", [("Forget", [("Theme", "the cabinet near the desk")])]),
+    ("go home", [("Home", [])]),
+    ("come closer", [("Get_closer", [])]),
+    ("stop", [("Stop", [])]),
+    ("the book is on the table", [("Being_located", [("Theme", "the book"), ("Location", "on the table")])]),
+])
+def test_frames(p, text, want):
+    assert frames(p, text) == want
+
+
+def test_spans_and_heads(p):
+    (f,) = p.parse("please bring the red cup to the kitchen")
+    assert f.lexical_unit == "bring" and f.lu_span == (1, 1)
+    theme = f.element("Theme")
+    assert (theme.first, theme.last, theme.head, theme.text) == (2, 4, 4, "the red cup")
+    d = f.to_dict()
+    assert d["elements"][1] == {"type": "Goal", "text": "to the kitchen", "tokens": [5, 7], "head": 7}
+
+
+def test_contexts_choose_the_grammars(p):
+    assert active_grammars(["CCategorize"]) == ["command", "categorize"]
+    assert active_grammars(["ctx.CConfirm", "CWhichPlace"]) == ["command", "confirm", "which_place"]
+    assert frames(p, "yes") == []  # not a command
+    assert frames(p, "yes", ["CConfirm"]) == [("Yes", [])]
+    assert frames(p, "no remove it", ["CConfirm"]) == [("No", [])]
+    assert frames(p, "this is the fire extinguisher", ["CCategorize"]) == [
+        ("Being_in_category", [("Item", "this"), ("Category", "the fire extinguisher")])]
+    assert frames(p, "the one close to the emergency door", ["CWhichPlace"]) == [
+        ("Specification", [("Description", "the one close to the emergency door")])]
+    assert frames(p, "any", ["CWhichPlace"]) == [("Any", [])]
+    with pytest.raises(KnowbotError, match="no grammar"):
+        p.parse("yes", ["chit-chat"])
+
+
+def test_roles_accept_only_fitting_classes(p):
+    # a room cannot be brought; a person is not a Goal but a Beneficiary
+    assert frames(p, "carry the laptop to daniele") == [
+        ("Bringing", [("Theme", "the laptop"), ("Beneficiary", "to daniele")])]
+    assert frames(p, "bring the kitchen") == []
+
+
+def test_lexicon_comes_from_the_taxonomy_and_grows(tmp_path):
+    from knowbot.kb import KnowledgeBase
+
+    dom = tmp_path / "d.yaml"
+    dom.write_text("concepts:\n  - {name: Robotino, is_a: Robot, words: [festo robot]}\n")
+    with KnowledgeBase([dom]) as kb:
+        kb.add_instance("fridge_big", "Fridge", x=0.0, y=0.0)
+        parser = Parser(Lexicon.from_kb(kb))
+    assert frames(parser, "go to the festo robot") == [("Motion", [("Goal", "to the festo robot")])]
+    assert frames(parser, "go to fridge big") == [("Motion", [("Goal", "to fridge big")])]
+    assert parser.parse("follow the zorblax")[0].element("Cotheme").text == "the zorblax"  # unknown head
+    assert parser.parse("go to the zorblax")[0].score < parser.parse("go to the kitchen")[0].score
+    parser.learn("zorblax", concept="Fridge")
+    assert parser.lexicon.match(["zorblax"], 0)[0][1].concepts == {"Fridge"}
+    with pytest.raises(KnowbotError):
+        parser.learn("", concept="Fridge")
+
+
+def test_tokenize_and_bad_input(p):
+    assert tokenize("Robot, go to John's desk!") == ["robot", "go", "to", "john", "'s", "desk"]
+    assert p.parse("") == [] and p.parse("hello, how are you today") == []
+    with pytest.raises(KnowbotError, match="at most"):
+        p.parse("go " * 100)
+    with pytest.raises(KnowbotError):
+        p.parse(None)  # type: ignore[arg-type]
+
+
+def test_jsgf_export(p):
+    g = command_grammar()
+    assert g.startswith("#JSGF V1.0;") and "public <utterance>" in g
+    assert "socket" in g and "fire extinguisher" in g
+    g2 = command_grammar(grammars=("command", "confirm"), known={"go", "to", "the", "kitchen", "yes"})
+    assert "socket" not in g2 and "kitchen" in g2
+
+
+def test_jsgf_loads_in_pocketsphinx():
+    ps = pytest.importorskip("pocketsphinx", reason="pocketsphinx is not installed")
+    import os
+
+    dic = os.path.join(ps.get_model_path(), "en-us", "cmudict-en-us.dict")
+    known = {line.split()[0] for line in open(dic, encoding="utf-8")}
+    d = ps.Decoder(bestpath=False, logfn=os.devnull)
+    d.add_jsgf_string("command", command_grammar(known=known))  # the whole lexicon: a few seconds
+    small = Lexicon()
+    for w, c in (("kitchen", "Area"), ("socket", "Object"), ("door", "StructuralElement"), ("luca", "Person")):
+        small.add(w, concept=w.title(), classes={c} | ({"Object"} if c == "Person" else set()))
+    for gs in (("command", "categorize"), ("command", "confirm"), ("command", "which_place")):
+        d.add_jsgf_string("_".join(gs), command_grammar(small, grammars=gs, known=known))
+
+
+def test_cli_parse(run_cli, tmp_path):
+    rc, out, err = run_cli("parse", "go to the kitchen", "--json")
+    assert rc == 0, err
+    doc = json.loads(out)
+    assert doc["frames"][0]["name"] == "Motion"
+    assert doc["frames"][0]["elements"] == [{"type": "Goal", "text": "to the kitchen", "tokens": [1, 3], "head": 3}]
+    rc, out, _ = run_cli("parse", "yes", "--context", "CConfirm")
+    assert rc == 0 and out.strip() == "Yes(yes)"
+    b = tmp_path / "b.txt"
+    b.write_text("go to the kitchen\n\nbring me the cup\nhello there\n")
+    rc, out, _ = run_cli("parse", "--batch", b, "--json")
+    docs = [json.loads(line) for line in out.splitlines()]
+    assert [len(d["frames"]) for d in docs] == [1, 1, 0] and rc == 0
+    rc, _, err = run_cli("parse", "yes", "--context", "CNowhere")
+    assert rc == 2 and "unknown context place" in err
+    rc, _, err = run_cli("parse")
+    assert rc == 2
+
+
+def test_huric_experiment(shared_data):
+    if not (shared_data / "nlu" / "huric-dev" / "en").is_dir():
+        pytest.skip("../shared/data/nlu/huric-dev not found")
+    from knowbot import experiments
+
+    r = experiments.run("huric", data=shared_data)
+    assert r.summary["frame F1"] >= 0.90 and r.summary["element F1"] >= 0.80
+
+
+def test_table_3_5_text(tmp_path):
+    from knowbot.experiments.language import load_corpus, table_3_5
+
+    assert len(load_corpus()) >= 250
+    r = table_3_5(tmp_path, None, speech=False)
+    text = r.rows[0]
+    assert text["input"] == "text" and text["action F1"] >= 95 and text["full command F1"] >= 85
