@@ -49,7 +49,8 @@ POLITE = [tuple(p.split()) for p in (
     "go and", "go ahead and", "try to", "please try to", "be so kind to", "let's", "lets")]
 FILLERS = {("please",), ("now",), ("then",), ("just",), ("also",), ("too",), ("and",), ("do", "it"),
            ("for", "me"), ("thanks",), ("thank", "you"), ("right", "now"), ("again",), ("a", "bit"),
-           ("a", "little"), ("there",), ("immediately",), ("robot",), ("ok",), ("okay",), ("as", "well")}
+           ("a", "little"), ("there",), ("immediately",), ("robot",), ("ok",), ("okay",), ("as", "well"),
+           ("if",), ("whether",), ("is",), ("are",)}
 CONJUNCTIONS = [("and", "then"), ("and",), ("then",), ("after", "that"), ("afterwards",), (",",)]
 ROBOT_DIRECTION = [tuple(p.split()) for p in ("on the left", "on the right", "on your left", "on your right",
                                               "at your left", "at your right", "to your left", "to your right",
@@ -441,6 +442,8 @@ class _Run:
         res = [(e, 0)]
         if depth > 3 or e >= self.n:
             return res
+        if self.t[e] in ("upstairs", "downstairs", "outside", "inside", "here", "there") and e > 0:
+            res.append((e + 1, 1))  # "the bathroom upstairs"
         for d in ROBOT_DIRECTION:
             if tuple(self.t[e:e + len(d)]) == d and (e + len(d) >= self.n or self.t[e + len(d)] != "of"):
                 res.append((e + len(d), len(d)))

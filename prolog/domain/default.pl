@@ -254,7 +254,10 @@ c('Beer', 'Drink', ["beer"]).
 c('Wine', 'Drink', ["wine"]).
 
 % ---- people and body ---------------------------------------------------------------------------
-c('Person', 'Object', ["person", "people", "man", "woman", "guy", "user", "friend", "mother", "me", "somebody", "someone"]).
+c('Person', 'Object', ["person", "people", "man", "woman", "guy", "user", "friend", "mother", "me", "somebody", "someone",
+                       "father", "mom", "dad", "child", "kid", "baby", "boy", "girl", "lady", "gentleman",
+                       "secretary", "professor", "teacher", "student", "doctor", "nurse", "boss", "colleague",
+                       "visitor", "guest", "customer", "owner", "neighbour", "neighbor", "grandma", "grandpa"]).
 c('Head', 'Object', ["head"]).
 c('Hair', 'Object', ["hair"]).
 c('Deck', 'Object', ["deck"]).

@@ -165,3 +165,29 @@ def test_table_3_5_text(tmp_path):
     r = table_3_5(tmp_path, None, speech=False)
     text = r.rows[0]
     assert text["input"] == "text" and text["action F1"] >= 95 and text["full command F1"] >= 85
+
+
+def test_generalises_to_blind_commands(p):
+    """80 HuRIC-style commands annotated without looking at the grammar (tests/python/data)."""
+    from collections import Counter
+    from pathlib import Path
+
+    import yaml
+
+    from knowbot.experiments.language import prf
+
+    doc = yaml.safe_load((Path(__file__).parent / "data" / "huric_style_blind.yaml").read_text())
+    F, E = Counter(), Counter()
+    for c in doc["commands"]:
+        pred = p.parse(c["text"].split())
+        gn = Counter(f["name"] for f in c["frames"])
+        pn = Counter(f.name for f in pred)
+        tp = sum((gn & pn).values())
+        F.update(tp=tp, fp=sum(pn.values()) - tp, fn=sum(gn.values()) - tp)
+        ge = Counter((f["name"], e["type"], e["text"]) for f in c["frames"] for e in f["elements"])
+        pe = Counter((f.name, e.type, e.text) for f in pred for e in f.elements)
+        tp = sum((ge & pe).values())
+        E.update(tp=tp, fp=sum(pe.values()) - tp, fn=sum(ge.values()) - tp)
+    assert len(doc["commands"]) == 80
+    assert prf(F["tp"], F["fp"], F["fn"])[2] >= 0.95
+    assert prf(E["tp"], E["fp"], E["fn"])[2] >= 0.90
