@@ -61,6 +61,7 @@ bench: build
 	$(PY) -m pip install -q snakes py_trees
 	$(PIN) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
+	$(PIN) $(PY) bench/bench_language.py --out bench/results/language.json
 	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
 
 clean:

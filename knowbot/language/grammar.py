@@ -42,6 +42,7 @@ PARTICLES = ("on", "off", "up", "down", "left", "right", "around", "back", "over
 
 
 _PREP_CACHE: dict[tuple[str, ...], frozenset[tuple[str, ...]]] = {}
+_LU_CACHE: dict[tuple[str, ...], list[tuple[str, ...]]] = {}
 
 
 @dataclass(frozen=True)
@@ -73,7 +74,10 @@ class FrameRule:
     copula: bool = False  # "X is Y": the first role is the subject before the lexical unit
 
     def lu_tuples(self) -> list[tuple[str, ...]]:
-        return [tuple(lu.split()) for lu in self.lus]
+        got = _LU_CACHE.get(self.lus)
+        if got is None:
+            got = _LU_CACHE[self.lus] = [tuple(lu.split()) for lu in self.lus]
+        return got
 
 
 def R(name: str, kind: str, preps: tuple[str, ...] = (), classes: frozenset[str] | None = None, **kw) -> Role:

@@ -132,6 +132,31 @@ class Parser:
         self.prep_index = _index(self.role_preps)
         self.attach_index = _index(self.attach_preps)
         self.verbs = {lu[0] for r in self.grammar.rules for lu in r.lu_tuples() if lu and lu[0]}
+        self._indices: dict[tuple[str, ...], tuple] = {}
+
+    def index(self, grammars: tuple[str, ...]):
+        """The active rules of some grammar sets, indexed by the first word of their lexical units
+        (longest unit first), the rules with no lexical unit, the copulas, and the clause-starting words;
+        built once per set of grammars."""
+        got = self._indices.get(grammars)
+        if got is not None:
+            return got
+        rules = self.grammar.active(grammars)
+        lu_index: dict[str, list[tuple[tuple[str, ...], FrameRule]]] = {}
+        empty, copulas = [], []
+        for r in rules:
+            for lu in r.lu_tuples():
+                if r.copula:
+                    copulas.append((lu, r))
+                elif not lu or lu == ("",):
+                    empty.append(r)
+                else:
+                    lu_index.setdefault(lu[0], []).append((lu, r))
+        for v in lu_index.values():
+            v.sort(key=lambda x: -len(x[0]))
+        verbs = {lu[0] for r in rules for lu in r.lu_tuples() if lu and lu[0]}
+        got = self._indices[grammars] = (rules, lu_index, empty, copulas, verbs)
+        return got
 
     # ---- public ----------------------------------------------------------------------------------
     def learn(self, words: str, *, concept: str | None = None, label: str | None = None,
@@ -173,24 +198,9 @@ class _Run:
 
     def __init__(self, p: Parser, toks: list[str], grammars: tuple[str, ...]) -> None:
         self.p, self.t, self.n = p, toks, len(toks)
-        self.rules = p.grammar.active(grammars)
+        self.rules, self.lu_index, self.empty_lu, self.copulas, self.verbs = p.index(grammars)
         self.np_cache: dict[int, list[NP]] = {}
         self.chunk_cache: dict[int, list[Chunk]] = {}
-        self.lu_index: dict[str, list[tuple[tuple[str, ...], FrameRule]]] = {}
-        self.empty_lu: list[FrameRule] = []
-        self.copulas: list[tuple[tuple[str, ...], FrameRule]] = []
-        for r in self.rules:
-            for lu in r.lu_tuples():
-                if r.copula:
-                    self.copulas.append((lu, r))
-                elif not lu or lu == ("",):
-                    self.empty_lu.append(r)
-                else:
-                    self.lu_index.setdefault(lu[0], []).append((lu, r))
-        for v in self.lu_index.values():  # the longest lexical unit of a rule first
-            v.sort(key=lambda x: -len(x[0]))
-        # words that start a clause: the first words of the active rules' lexical units
-        self.verbs = {lu[0] for r in self.rules for lu in r.lu_tuples() if lu and lu[0]}
 
     # ---- clauses ---------------------------------------------------------------------------------
     def clauses(self) -> list[list[Frame]]:
