@@ -5,6 +5,7 @@ namespace py = pybind11;
 
 void bind_gridmap(py::module_& m);
 void bind_petri(py::module_& m);
+void bind_planning(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "knowbot's C++ core (private: use the knowbot package)";
@@ -12,4 +13,6 @@ PYBIND11_MODULE(_core, m) {
   bind_gridmap(gridmap);
   auto petri = m.def_submodule("petri", "Petri net token game, plan hierarchy executor, reachability (cpp/petri)");
   bind_petri(petri);
+  auto planning = m.def_submodule("planning", "Paths on the occupancy grid with OMPL (cpp/planning)");
+  bind_planning(planning);
 }
