@@ -278,15 +278,17 @@ memorize_(KB, Spec, C, Label0, Here, Reply) :-
         Reply = _{status: conflict, label: null, message: Msg, existing: Here}
     ;   (   Spec.on_conflict == "replace"
         ->  ( get_dict(replace, Spec, R), R \== null, R \== [] -> maplist(to_atom, R, Rs) ; Rs = Here ),
-            forall(member(L, Rs), ( known_label(KB, L), retract_instance(KB, L) ))
-        ;   Rs = [] ),
+            maplist([L, NL]>>( known_label(KB, L), KB:inst(L, CL), concept_name(KB, CL, NL) ), Rs, RNames),
+            forall(member(L, Rs), retract_instance(KB, L))
+        ;   Rs = [], RNames = [] ),
         new_label(KB, C, Label0, Label, Gen),
         assert_instance(KB, Label, C, Spec.put(_{label: Label, generated: Gen})),
         concept_name(KB, C, N), article(N, Art),
         (   Rs == []
         ->  format(string(Msg), "I have memorized ~w ~w.", [Art, N])
-        ;   maplist([L, NL]>>( NL = L ), Rs, _),
-            format(string(Msg), "Ok, I have removed ~w and I have memorized the ~w.", [Rs, N]) ),
+        ;   maplist([NL, T]>>format(string(T), "the ~w", [NL]), RNames, Ts),
+            atomic_list_concat(Ts, ' and ', Removed),
+            format(string(Msg), "Ok, I have removed ~w and I have memorized the ~w.", [Removed, N]) ),
         Reply = _{status: added, label: Label, message: Msg, existing: Rs} ).
 
 to_atom(S, A) :- atom_string(A, S).

@@ -172,6 +172,9 @@ RULES: tuple[FrameRule, ...] = (
                        "return to base"), ()),
     FrameRule("Get_closer", ("come closer", "get closer", "move closer", "come here", "come near",
                              "approach me", "come over here", "closer", "come to me"), (MANNER_ROLE,)),
+    FrameRule("Identify", ("what is this", "what is that", "what's this", "what's that", "what is it",
+                           "do you know this", "do you know what this is", "tell me what this is",
+                           "what do you see", "recognize this", "recognise this"), ()),
     FrameRule("Stop", ("stop", "halt", "wait", "freeze", "stay", "stand still", "stop moving", "hold on",
                        "stay here", "wait here", "pause", "abort"), ()),
     # ---- context grammars -------------------------------------------------------------------------

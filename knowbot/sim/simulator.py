@@ -377,3 +377,31 @@ class SimRobot:
 
 def _wrap(a: float) -> float:
     return math.atan2(math.sin(a), math.cos(a))
+
+
+def perceive_pointed(sim: Simulation, *, frames: int = 3, purpose: str = "memorize") -> Any:
+    """What the robot sees the user point at: the robot faces the spot, gathers a background model while
+    still, then renders the scene with the laser dot and runs the tagging pipeline (knowbot.perception).
+    Returns the InstanceSignature, or None (no pointing, no dot, nothing segmented)."""
+    from knowbot.perception import BackgroundModel, Tagger
+    from knowbot.perception.synthetic import DepthNoise, LaserPointer, SimCamera, SimScene
+
+    act = getattr(sim, "pointing", None)
+    if act is None:
+        return None
+    x, y, _ = sim.robot.pose
+    theta = math.atan2(act.spot[1] - y, act.spot[0] - x)
+    sim.robot.pose = (x, y, theta)  # the robot turns to the user's pointing
+    if not hasattr(sim, "_scene"):
+        sim._scene = SimScene.from_world(sim.world)
+    cam = SimCamera()
+    seed = int(sim.rng.integers(1, 1_000_000))
+    bg = [sim._scene.render(cam, sim.robot.pose, None, DepthNoise(seed=seed + k)).frame.rgb for k in range(frames)]
+    model = BackgroundModel.gather(bg)
+    origin, spot = act.origin, act.spot
+    far = (origin[0] + 3 * (spot[0] - origin[0]), origin[1] + 3 * (spot[1] - origin[1]),
+           origin[2] + 3 * (spot[2] - origin[2]))
+    shot = sim._scene.render(cam, sim.robot.pose, LaserPointer(origin, far), DepthNoise(seed=seed + frames))
+    r = Tagger().tag(shot.frame, None, robot_pose=sim.robot.pose, background=model)
+    sim.last_tag = r
+    return r.signature if r.signature is not None else None

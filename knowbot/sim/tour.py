@@ -1,0 +1,277 @@
+"""The scripted guided tour (thesis §3.4-3.6) on any world: the user has the robot follow them, tags
+objects with the laser pointer and names them (with a conflict kept, a conflict replaced and a
+specialisation), then sends it to rooms and objects with spatial relations and a clarification.
+
+The robot starts knowing only the map and the rooms and doors of the tour (its semantic map); every
+object it knows at the end it learned by perception and dialogue.
+"""
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from knowbot.errors import KnowbotError
+
+
+@dataclass
+class Turn:
+    """One exchange of the transcript."""
+    user: str
+    robot: list[str]
+    sim_time: float
+    pose: tuple[float, float, float]
+    note: str = ""
+
+
+@dataclass
+class TourResult:
+    world: str
+    turns: list[Turn] = field(default_factory=list)
+    learned: list[dict] = field(default_factory=list)   # label, concept, position error (m)
+    wall_seconds: float = 0.0
+    sim_seconds: float = 0.0
+    outputs: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def commands(self) -> int:
+        return len(self.turns)
+
+    def transcript(self) -> str:
+        out = []
+        for t in self.turns:
+            out.append(f"[{t.sim_time:6.1f} s] USER:  {t.user}" + (f"   ({t.note})" if t.note else ""))
+            for r in t.robot:
+                out.append(f"{'':11s}ROBOT: {r}")
+        return "\n".join(out)
+
+
+def _empty_world(world: Any) -> Any:
+    from knowbot.world import World
+
+    return World(path=world.path, map=world.map, resolution=world.resolution, rooms=world.rooms, doors=world.doors,
+                 objects=[], people=world.people, robot_pose=world.robot_pose)
+
+
+class Tour:
+    """A robot, a knowledge base that knows only the map, and one simulated user, in a world."""
+
+    def __init__(self, world: Any, *, seed: int = 0, profile: Any = None, kb_dir: str | Path | None = None) -> None:
+        from knowbot.behaviours.agent import Agent
+        from knowbot.kb import KnowledgeBase
+        from knowbot.sim.simulator import Simulation, perceive_pointed
+        from knowbot.sim.users import SimUser, UserProfile
+
+        self.sim = Simulation(world, seed=seed)
+        if kb_dir is not None and (Path(kb_dir) / "world.json").is_file():
+            self.kb = KnowledgeBase.load(kb_dir)
+        else:
+            self.kb = KnowledgeBase()
+            self.kb.load_semantic_map(self.sim.sgm)
+            self.kb.load_world(_empty_world(self.sim.world))
+        self.user = SimUser(self.sim, profile or UserProfile("tour user"), seed=seed)
+        self.agent = Agent(self.sim.robot, self.kb, perceive=lambda purpose: perceive_pointed(self.sim, purpose=purpose),
+                           user_position=lambda: self.user.position, tick=self.sim.tick)
+        self.result = TourResult(str(getattr(self.sim.world, "path", "")))
+
+    def say(self, text: str, note: str = "") -> list[str]:
+        r = self.agent.hear(text)
+        self.result.turns.append(Turn(text, list(r), round(self.sim.time, 1), tuple(round(v, 2) for v in self.sim.robot.pose),
+                                      note))
+        return r
+
+    def walk(self, label: str, *, follow: bool = True) -> None:
+        """The user walks to stand in front of an object, the robot following them."""
+        if follow:
+            self.say("follow me")
+        if not self.user.stand_near(label):
+            raise KnowbotError(f"the user cannot reach {label}")
+        for _ in range(3000):
+            self.sim.tick()
+            self.agent.run_until_waiting()
+            if not self.user.person.path:
+                break
+        for _ in range(40):  # the robot catches up
+            self.sim.tick()
+            self.agent.run_until_waiting()
+        if follow:
+            self.say("stop")
+
+    def tag(self, label: str, words: str, answer: str | None = None, note: str = "") -> list[str]:
+        """The user says memorize, points at ``label`` and names it; answers a conflict question."""
+        self.say("memorize", note)
+        self.user.point_at(label)
+        r = self.say(f"this is the {words}")
+        self.user.stop_pointing()
+        if answer is not None and any("keep" in x for x in r):
+            r = r + self.say(answer)
+        return r
+
+
+def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = None,
+             progress: Any = None) -> TourResult:
+    """The scripted tour on a built-in world (office, home) or a world file. With ``out``, writes the
+    transcript, the semantic map with what was learned, and the robot's path as PNGs."""
+    from knowbot.sim import WORLDS, world_path
+
+    t0 = time.perf_counter()
+    if isinstance(world, str) and world in WORLDS and not Path(world).exists():
+        world = world_path(world)
+    tour = Tour(world, seed=seed)
+    sim, kb = tour.sim, tour.kb
+    plan = _choose(tour)
+    tour.say("hello robot", "small talk: not a command")
+    for step in plan:
+        kind = step[0]
+        if kind == "tag":
+            _, label, words, answer, note = step
+            tour.walk(label)
+            tour.tag(label, words, answer, note)
+        elif kind == "say":
+            tour.say(step[1], step[2] if len(step) > 2 else "")
+        elif kind == "identify":
+            tour.walk(step[1])
+            tour.user.point_at(step[1])
+            tour.say("what is this", "the user points at an object the robot learned")
+            tour.user.stop_pointing()
+        if progress:
+            progress(kind)
+    tour.say("go home")
+    res = tour.result
+    # what was learned, against the truth
+    truth = {o.label: o for o in sim.world.objects}
+    for inst in kb.instances():
+        c = kb.concept(inst["concept"])
+        if c["top"] != "Object" or inst["concept"] == "Person":
+            continue
+        near = min(truth.values(), key=lambda o: math.hypot(o.x - inst["x"], o.y - inst["y"]))
+        res.learned.append({"label": inst["label"], "concept": inst["concept"], "true_object": near.label,
+                            "error_m": round(math.hypot(near.x - inst["x"], near.y - inst["y"]), 3)})
+    res.wall_seconds = time.perf_counter() - t0
+    res.sim_seconds = sim.time
+    if out:
+        out = Path(out)
+        out.mkdir(parents=True, exist_ok=True)
+        (out / "transcript.txt").write_text(res.transcript() + "\n")
+        res.outputs["transcript"] = str(out / "transcript.txt")
+        res.outputs.update(_pictures(tour, out))
+        kb.save(out / "knowledge")
+        res.outputs["knowledge"] = str(out / "knowledge")
+    tour.kb.close()
+    return res
+
+
+def _choose(tour: Tour) -> list[tuple]:
+    """The tour's steps for this world: objects to tag (a co-located pair for a kept conflict, another
+    for a replaced one, a specific concept first named generically), then go-to commands."""
+    sim, kb, user = tour.sim, tour.kb, tour.user
+    objs = sim.sgm.objects
+    placed = {o.label: o for o in objs}
+    world_objs = {o.label: o for o in sim.world.objects}
+    pairs = [(a.label, b.label) for i, a in enumerate(objs) for b in objs[i + 1:] if set(a.cells) & set(b.cells)
+             and a.concept != b.concept]
+    steps: list[tuple] = []
+    used: set[str] = set()
+
+    def name(label: str) -> str:
+        return user.words_for(world_objs[label].concept)
+
+    if pairs:
+        a, b = pairs[0]
+        steps.append(("tag", a, name(a), None, "first of two objects in one cell"))
+        steps.append(("tag", b, name(b), "yes", "a conflict: the user keeps both"))
+        used |= {a, b}
+    if len(pairs) > 1:
+        a, b = next(((x, y) for x, y in pairs[1:] if x not in used and y not in used), pairs[1])
+        if a not in used and b not in used:
+            steps.append(("tag", a, name(a), None, "first of two objects in one cell"))
+            steps.append(("tag", b, name(b), "no", "a conflict: the user replaces the first"))
+            used |= {a, b}
+    # a specialisation: an object whose concept has a more generic, non-abstract parent
+    for o in sim.world.objects:
+        if o.label in used:
+            continue
+        info = kb.concept(o.concept)
+        parent = info["parent"]
+        if parent and not kb.concept(parent)["abstract"] and kb.concept(parent)["top"] == "Object":
+            steps.append(("tag", o.label, kb.concept(parent)["name"], None, "named generically"))
+            steps.append(("tag", o.label, info["name"], None, "the same object, specialised"))
+            used.add(o.label)
+            break
+    # more objects, repeated categories first, until at least 8 tagged
+    by_concept: dict[str, list[str]] = {}
+    for o in sim.world.objects:
+        by_concept.setdefault(o.concept, []).append(o.label)
+    order = sorted(by_concept.items(), key=lambda kv: -len(kv[1]))
+    tagged = len(used)
+    for concept, labels in order:
+        for lab in labels[:3]:
+            if tagged >= 9:
+                break
+            if lab not in used and lab in placed:
+                steps.append(("tag", lab, name(lab), "yes", ""))
+                used.add(lab)
+                tagged += 1
+    # go to rooms, then objects with relations and a clarification
+    rooms = [r.label for r in sim.world.rooms][:3]
+    for r in rooms:
+        steps.append(("say", f"go to the {r.replace('_', ' ')}", "a room"))
+    rep = next((c for c, labels in order if len([x for x in labels if x in used]) >= 2), None)
+    if rep is not None:
+        w = OWN(rep)
+        steps.append(("say", f"go to the {w}", "several known: the robot asks"))
+        steps.append(("say", "any", "the closest one"))
+        steps.append(("say", f"go to the {w}", "again"))
+        steps.append(("say", f"the one in the {_room_of(sim, rep, used)}", "a clarification with a spatial relation"))
+    steps.append(("say", "go to the sofa" if "Sofa" not in by_concept else "go to the fire extinguisher",
+                  "an object it does not know"))
+    steps.append(("say", "turn left"))
+    last = next((s[1] for s in reversed(steps) if s[0] == "tag"), None)
+    if last is not None:
+        steps.append(("identify", last))
+    return steps
+
+
+def OWN(concept: str) -> str:
+    from knowbot.sim.users import OWN_WORDS
+
+    return OWN_WORDS.get(concept, [concept.lower()])[0]
+
+
+def _room_of(sim: Any, concept: str, used: set[str]) -> str:
+    for o in sim.world.objects:
+        if o.concept == concept and o.label in used:
+            a = sim.area_of(o.x, o.y)
+            if a:
+                return a.replace("_", " ")
+    return "corridor"
+
+
+def _pictures(tour: Tour, out: Path) -> dict[str, str]:
+    """The semantic map with the learned objects, and the robot's path over the map."""
+    from PIL import Image, ImageDraw
+
+    sim = tour.sim
+    paths = {}
+    try:
+        from knowbot.maps.render import render_semantic_map
+
+        img = render_semantic_map(sim.sgm).convert("RGB")
+    except Exception:  # noqa: BLE001 - the picture is a convenience
+        img = Image.fromarray((sim.metric.states == 0).astype("uint8") * 255).convert("RGB")
+    sx = img.width / sim.metric.width
+    d = ImageDraw.Draw(img)
+    pts = [sim.metric.to_pixel(x, y) for x, y in sim.robot.trajectory]
+    if len(pts) > 1:
+        d.line([(c * sx, r * sx) for c, r in pts], fill=(220, 30, 30), width=2)
+    for inst in tour.kb.instances():
+        if tour.kb.concept(inst["concept"])["top"] == "Object":
+            c, r = sim.metric.to_pixel(inst["x"], inst["y"])
+            d.ellipse([c * sx - 4, r * sx - 4, c * sx + 4, r * sx + 4], outline=(0, 0, 200), width=2)
+            d.text((c * sx + 5, r * sx - 5), inst["label"], fill=(0, 0, 150))
+    p = out / "tour_map.png"
+    img.save(p)
+    paths["map"] = str(p)
+    return paths
