@@ -14,7 +14,10 @@ option(KNOWBOT_BUILD_BENCH "Build the C++ benchmark binaries" ON)
 option(KNOWBOT_BUILD_PYTHON "Build the pybind11 extension knowbot._core" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs features2d flann calib3d)
+# Debian's PCL pulls VTK, whose CMake config needs MPI's C target: find MPI first (DESIGN.md build notes).
+find_package(MPI COMPONENTS C)
+find_package(PCL 1.10 REQUIRED COMPONENTS common io sample_consensus segmentation)
 
 # ---- C++ core: one static library per module ------------------------------------------------
 add_library(knowbot_gridmap STATIC
@@ -30,12 +33,39 @@ target_include_directories(knowbot_gridmap PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cp
 target_link_libraries(knowbot_gridmap PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS})
 target_compile_options(knowbot_gridmap PRIVATE -Wall -Wextra)
 
+# Perception (laser-pointer tagging, thesis §3.3.1): PCL only in pcd_io.cpp and planes.cpp.
+add_library(knowbot_perception STATIC
+  cpp/perception/frame.cpp
+  cpp/perception/pcd_io.cpp
+  cpp/perception/background.cpp
+  cpp/perception/dot.cpp
+  cpp/perception/planes.cpp
+  cpp/perception/segmentation.cpp
+  cpp/perception/measures.cpp
+  cpp/perception/recognition.cpp
+  cpp/perception/tagger.cpp)
+target_include_directories(knowbot_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+target_include_directories(knowbot_perception SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
+target_compile_definitions(knowbot_perception PRIVATE ${PCL_DEFINITIONS})
+# Only the PCL libraries used (PCL_LIBRARIES would also link VTK and the grabbers into _core).
+target_link_libraries(knowbot_perception PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS} ${PCL_COMMON_LIBRARIES}
+                      ${PCL_IO_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
+target_compile_options(knowbot_perception PRIVATE -Wall -Wextra)
+
+# The simulated RGB-D camera (boxes and cylinders, laser dot, depth noise): used by the experiments and the
+# simulated robot.
+add_library(knowbot_sim STATIC
+  cpp/sim/camera.cpp)
+target_include_directories(knowbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+target_link_libraries(knowbot_sim PUBLIC Eigen3::Eigen knowbot_perception PRIVATE ${OpenCV_LIBS})
+target_compile_options(knowbot_sim PRIVATE -Wall -Wextra)
+
 # ---- Python extension ------------------------------------------------------------------------
 if(KNOWBOT_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
-  pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp)
-  target_link_libraries(_core PRIVATE knowbot_gridmap)
+  pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp bindings/perception.cpp bindings/sim.cpp)
+  target_link_libraries(_core PRIVATE knowbot_gridmap knowbot_perception knowbot_sim)
   install(TARGETS _core LIBRARY DESTINATION knowbot)
 endif()
 
@@ -45,9 +75,14 @@ if(KNOWBOT_BUILD_TESTS)
   add_executable(test_gridmap tests/cpp/test_gridmap.cpp)
   target_link_libraries(test_gridmap PRIVATE knowbot_gridmap)
   add_test(NAME gridmap COMMAND test_gridmap)
+  add_executable(test_perception tests/cpp/test_perception.cpp)
+  target_link_libraries(test_perception PRIVATE knowbot_perception knowbot_sim)
+  add_test(NAME perception COMMAND test_perception WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 endif()
 
 if(KNOWBOT_BUILD_BENCH)
   add_executable(bench_gridmap bench/bench_gridmap.cpp)
   target_link_libraries(bench_gridmap PRIVATE knowbot_gridmap)
+  add_executable(bench_perception bench/bench_perception.cpp)
+  target_link_libraries(bench_perception PRIVATE knowbot_perception knowbot_sim)
 endif()

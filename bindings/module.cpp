@@ -4,9 +4,15 @@
 namespace py = pybind11;
 
 void bind_gridmap(py::module_& m);
+void bind_perception(py::module_& m);
+void bind_sim(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "knowbot's C++ core (private: use the knowbot package)";
   auto gridmap = m.def_submodule("gridmap", "Semantic Grid Map and Topological Graph (cpp/gridmap)");
   bind_gridmap(gridmap);
+  auto perception = m.def_submodule("perception", "Laser-pointer tagging on RGB-D frames (cpp/perception)");
+  bind_perception(perception);
+  auto sim = m.def_submodule("sim", "The simulated RGB-D camera (cpp/sim)");
+  bind_sim(sim);
 }

@@ -1,0 +1,174 @@
+// Multimodal per-pixel background model: clustering of each pixel's samples into colour modes.
+#include "perception/background.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace knowbot {
+namespace perception {
+
+const char* statusName(BackgroundStatus s) {
+  switch (s) {
+    case BackgroundStatus::Ready: return "ready";
+    case BackgroundStatus::TooFewFrames: return "too_few_frames";
+    case BackgroundStatus::RobotMoved: return "robot_moved";
+    case BackgroundStatus::SceneChanged: return "scene_changed";
+  }
+  return "?";
+}
+
+BackgroundModel::BackgroundModel(int width, int height, const BackgroundParams& params)
+    : w_(width), h_(height), p_(params) {
+  if (width <= 0 || height <= 0) throw PerceptionError("background model: empty frame size", "", "background");
+  if (p_.max_modes < 1 || p_.max_modes > 8) throw PerceptionError("max_modes must be in 1..8", "", "background.max_modes");
+  if (p_.mode_tolerance < 1 || p_.match_tolerance < 1)
+    throw PerceptionError("tolerances must be positive", "", "background.mode_tolerance");
+  if (!(p_.min_mode_fraction > 0 && p_.min_mode_fraction <= 1))
+    throw PerceptionError("min_mode_fraction must be in (0, 1]", "", "background.min_mode_fraction");
+  const size_t n = size_t(w_) * h_;
+  sum_.assign(n * p_.max_modes * 3, 0.f);
+  count_.assign(n * p_.max_modes, 0);
+}
+
+void BackgroundModel::add(const std::vector<uint8_t>& rgb, const Pose2D& odo) {
+  const size_t n = size_t(w_) * h_;
+  if (rgb.size() != 3 * n)
+    throw PerceptionError("background frame is not " + std::to_string(w_) + " x " + std::to_string(h_) + " RGB", "",
+                          "background");
+  if (frames_ == 0) first_ = odo;
+  max_dt_ = std::max(max_dt_, std::hypot(odo.x - first_.x, odo.y - first_.y));
+  max_dr_ = std::max(max_dr_, std::abs(wrapAngle(odo.theta - first_.theta)));
+  if (frames_ >= 65535) return;
+  ++frames_;
+  final_ = false;
+  const int K = p_.max_modes;
+  const float tol = static_cast<float>(p_.mode_tolerance);
+  for (size_t k = 0; k < n; ++k) {
+    const float r = rgb[3 * k], g = rgb[3 * k + 1], b = rgb[3 * k + 2];
+    float* s = &sum_[k * K * 3];
+    uint16_t* c = &count_[k * K];
+    int best = -1;
+    float bestd = tol + 1;
+    for (int m = 0; m < K; ++m) {
+      if (c[m] == 0) continue;
+      const float inv = 1.f / c[m];
+      const float d = std::max({std::abs(s[3 * m] * inv - r), std::abs(s[3 * m + 1] * inv - g), std::abs(s[3 * m + 2] * inv - b)});
+      if (d < bestd) {
+        bestd = d;
+        best = m;
+      }
+    }
+    if (best >= 0 && bestd <= tol) {
+      s[3 * best] += r;
+      s[3 * best + 1] += g;
+      s[3 * best + 2] += b;
+      ++c[best];
+      continue;
+    }
+    // No mode matches: take an empty slot, else replace the weakest mode.
+    int slot = -1;
+    for (int m = 0; m < K; ++m)
+      if (c[m] == 0) {
+        slot = m;
+        break;
+      }
+    if (slot < 0) {
+      slot = 0;
+      for (int m = 1; m < K; ++m)
+        if (c[m] < c[slot]) slot = m;
+    }
+    s[3 * slot] = r;
+    s[3 * slot + 1] = g;
+    s[3 * slot + 2] = b;
+    c[slot] = 1;
+  }
+}
+
+void BackgroundModel::finalise() const {
+  if (final_) return;
+  const size_t n = size_t(w_) * h_;
+  const int K = p_.max_modes;
+  bg_.assign(n * K * 3, 0);
+  nbg_.assign(n, 0);
+  const double need = std::max(1.0, p_.min_mode_fraction * frames_);
+  const double stable = p_.stable_fraction * frames_;
+  size_t unstable = 0;
+  for (size_t k = 0; k < n; ++k) {
+    const float* s = &sum_[k * K * 3];
+    const uint16_t* c = &count_[k * K];
+    int kept = 0, strongest = 0;
+    for (int m = 0; m < K; ++m) {
+      strongest = std::max<int>(strongest, c[m]);
+      if (c[m] == 0 || c[m] < need) continue;
+      for (int q = 0; q < 3; ++q) bg_[(k * K + kept) * 3 + q] = static_cast<uint8_t>(std::lround(s[3 * m + q] / c[m]));
+      ++kept;
+    }
+    nbg_[k] = static_cast<uint8_t>(kept);
+    if (strongest < stable) ++unstable;
+  }
+  unstable_ = frames_ ? double(unstable) / n : 1.0;
+  final_ = true;
+}
+
+double BackgroundModel::unstableFraction() const {
+  finalise();
+  return unstable_;
+}
+
+BackgroundStatus BackgroundModel::status() const {
+  if (max_dt_ > p_.max_translation || max_dr_ > p_.max_rotation) return BackgroundStatus::RobotMoved;
+  if (frames_ < p_.min_frames) return BackgroundStatus::TooFewFrames;
+  if (unstableFraction() > p_.max_unstable) return BackgroundStatus::SceneChanged;
+  return BackgroundStatus::Ready;
+}
+
+std::string BackgroundModel::explain() const {
+  char buf[256];
+  switch (status()) {
+    case BackgroundStatus::Ready:
+      std::snprintf(buf, sizeof buf, "background ready from %d frames (%.0f%% of pixels unstable)", frames_, 100 * unstableFraction());
+      break;
+    case BackgroundStatus::TooFewFrames:
+      std::snprintf(buf, sizeof buf, "%d frames gathered, %d needed: keep the robot still a little longer", frames_, p_.min_frames);
+      break;
+    case BackgroundStatus::RobotMoved:
+      std::snprintf(buf, sizeof buf,
+                    "the robot moved while the background was gathered (%.3f m, %.3f rad; allowed %.3f m, %.3f rad): "
+                    "stop the robot and gather again",
+                    max_dt_, max_dr_, p_.max_translation, p_.max_rotation);
+      break;
+    case BackgroundStatus::SceneChanged:
+      std::snprintf(buf, sizeof buf,
+                    "%.0f%% of the pixels had no steady colour while the background was gathered (allowed %.0f%%): the "
+                    "camera or the scene moved; gather again",
+                    100 * unstableFraction(), 100 * p_.max_unstable);
+      break;
+  }
+  return buf;
+}
+
+std::vector<uint8_t> BackgroundModel::foreground(const std::vector<uint8_t>& rgb) const {
+  const size_t n = size_t(w_) * h_;
+  if (rgb.size() != 3 * n)
+    throw PerceptionError("frame is not " + std::to_string(w_) + " x " + std::to_string(h_) + " RGB like the background",
+                          "", "background");
+  const BackgroundStatus st = status();
+  if (st != BackgroundStatus::Ready) throw PerceptionError("background model not usable: " + explain(), "", "background");
+  finalise();
+  const int K = p_.max_modes, tol = p_.match_tolerance;
+  std::vector<uint8_t> fg(n, 255);
+  for (size_t k = 0; k < n; ++k) {
+    const int r = rgb[3 * k], g = rgb[3 * k + 1], b = rgb[3 * k + 2];
+    const uint8_t* m = &bg_[k * K * 3];
+    for (int q = 0; q < nbg_[k]; ++q, m += 3)
+      if (std::abs(m[0] - r) <= tol && std::abs(m[1] - g) <= tol && std::abs(m[2] - b) <= tol) {
+        fg[k] = 0;
+        break;
+      }
+  }
+  return fg;
+}
+
+}  // namespace perception
+}  // namespace knowbot
