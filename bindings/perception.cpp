@@ -67,6 +67,14 @@ std::vector<uint8_t> maskFrom(const py::object& o, int h, int w, const char* nam
   return std::vector<uint8_t>(a.data(), a.data() + a.size());
 }
 
+std::vector<uint8_t> backgroundFrom(const py::object& o, int h, int w) {
+  if (o.is_none()) return {};
+  CArray<uint8_t> a = CArray<uint8_t>::ensure(o);
+  if (!a) throw py::value_error("background: expected a uint8 array");
+  checkImage(a, 3, "background", h, w);
+  return std::vector<uint8_t>(a.data(), a.data() + a.size());
+}
+
 template <typename T>
 py::array_t<T> image(const std::vector<T>& v, int h, int w, int ch = 1) {
   std::vector<py::ssize_t> shape = {h, w};
@@ -119,6 +127,8 @@ ParamTable tagTable(TagParams& p) {
   t.add("dot.halo_saturation", d.halo_saturation);
   t.add("dot.halo_value", d.halo_value);
   t.add("dot.min_contrast", d.min_contrast);
+  t.add("dot.halo_gain", d.halo_gain);
+  t.add("dot.band_ratio", d.band_ratio);
   t.add("dot.min_area", d.min_area);
   t.add("dot.max_area", d.max_area);
   t.add("dot.max_elongation", d.max_elongation);
@@ -195,6 +205,7 @@ BackgroundParams backgroundParamsFrom(const py::dict& d) {
       {"max_rotation", [&](const py::handle& v) { p.max_rotation = v.cast<double>(); }},
       {"stable_fraction", [&](const py::handle& v) { p.stable_fraction = v.cast<double>(); }},
       {"max_unstable", [&](const py::handle& v) { p.max_unstable = v.cast<double>(); }},
+      {"max_image_shift", [&](const py::handle& v) { p.max_image_shift = v.cast<double>(); }},
   };
   for (auto item : d) {
     const std::string key = item.first.cast<std::string>();
@@ -487,6 +498,16 @@ void bind_perception(py::module_& m) {
       .def_property_readonly("unstable_fraction", &BackgroundModel::unstableFraction)
       .def_property_readonly("max_translation", &BackgroundModel::maxTranslation)
       .def_property_readonly("max_rotation", &BackgroundModel::maxRotation)
+      .def_property_readonly("max_image_shift", &BackgroundModel::maxImageShift)
+      .def("background_image",
+           [](const BackgroundModel& b) {
+             std::vector<uint8_t> img;
+             {
+               py::gil_scoped_release nogil;
+               img = guard([&] { return b.backgroundImage(); });
+             }
+             return image(img, b.height(), b.width(), 3);
+           })
       .def(
           "foreground",
           [](const BackgroundModel& b, const CArray<uint8_t>& rgb) {
@@ -503,20 +524,21 @@ void bind_perception(py::module_& m) {
   m.def(
       "detect_dots",
       [](const CArray<uint8_t>& rgb, const CArray<float>& xyz, const py::object& foreground, const py::object& extrinsics,
-         const py::dict& params) {
+         const py::dict& params, const py::object& background) {
         Frame f = frameFrom(rgb, xyz);
         std::vector<uint8_t> fg = maskFrom(foreground, f.height, f.width, "foreground");
+        std::vector<uint8_t> bg = backgroundFrom(background, f.height, f.width);
         const Eigen::Isometry3d T = isometryFrom(extrinsics);
         const TagParams p = tagParamsFrom(params);
         DotResult r;
         {
           py::gil_scoped_release nogil;
-          r = guard([&] { return detectDots(f, fg, T, p.dot); });
+          r = guard([&] { return detectDots(f, fg, T, p.dot, bg); });
         }
         return dotsDict(r);
       },
       py::arg("rgb"), py::arg("xyz"), py::arg("foreground") = py::none(), py::arg("extrinsics") = py::none(),
-      py::arg("params") = py::dict(), "Laser-dot detection: dict(outcome, candidates (best first), rejected).");
+      py::arg("params") = py::dict(), py::arg("background") = py::none(), "Laser-dot detection: dict(outcome, candidates (best first), rejected).");
 
   m.def(
       "segment",
@@ -554,18 +576,20 @@ void bind_perception(py::module_& m) {
   m.def(
       "tag",
       [](const CArray<uint8_t>& rgb, const CArray<float>& xyz, const py::object& dot, const py::object& foreground,
-         const std::vector<double>& robot, const py::object& extrinsics, const py::dict& params) {
+         const std::vector<double>& robot, const py::object& extrinsics, const py::dict& params,
+         const py::object& background) {
         Frame f = frameFrom(rgb, xyz);
         std::vector<double> d;
         if (!dot.is_none()) d = dot.cast<std::vector<double>>();
         std::vector<uint8_t> fg = maskFrom(foreground, f.height, f.width, "foreground");
+        std::vector<uint8_t> bg = backgroundFrom(background, f.height, f.width);
         const Eigen::Isometry3d T = isometryFrom(extrinsics);
         const Pose2D pose = poseFrom(robot);
         const TagParams p = tagParamsFrom(params);
         TagResult r;
         {
           py::gil_scoped_release nogil;
-          r = guard([&] { return Tagger(p).tag(f, d, fg, pose, T); });
+          r = guard([&] { return Tagger(p).tag(f, d, fg, pose, T, bg); });
         }
         py::dict out;
         out["outcome"] = outcomeName(r.outcome);
@@ -583,6 +607,7 @@ void bind_perception(py::module_& m) {
       },
       py::arg("rgb"), py::arg("xyz"), py::arg("dot") = py::none(), py::arg("foreground") = py::none(),
       py::arg("robot") = std::vector<double>{0, 0, 0}, py::arg("extrinsics") = py::none(), py::arg("params") = py::dict(),
+      py::arg("background") = py::none(),
       "The whole tagging pipeline on one frame; dot (row, col) or None to detect it.");
 
   py::class_<Recogniser>(m, "Recogniser")

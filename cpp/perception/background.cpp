@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdlib>
 
+#include <opencv2/imgproc.hpp>
+
 namespace knowbot {
 namespace perception {
 
@@ -40,6 +42,22 @@ void BackgroundModel::add(const std::vector<uint8_t>& rgb, const Pose2D& odo) {
   max_dt_ = std::max(max_dt_, std::hypot(odo.x - first_.x, odo.y - first_.y));
   max_dr_ = std::max(max_dr_, std::abs(wrapAngle(odo.theta - first_.theta)));
   if (frames_ >= 65535) return;
+  // The camera's own motion: the shift of this frame against the first (half resolution, phase correlation).
+  {
+    cv::Mat rgbm(h_, w_, CV_8UC3, const_cast<uint8_t*>(rgb.data())), grey, small, f32;
+    cv::cvtColor(rgbm, grey, cv::COLOR_RGB2GRAY);
+    cv::resize(grey, small, cv::Size(std::max(1, w_ / 2), std::max(1, h_ / 2)), 0, 0, cv::INTER_AREA);
+    small.convertTo(f32, CV_32F);
+    if (frames_ == 0) {
+      first_grey_.assign(f32.begin<float>(), f32.end<float>());
+    } else if (f32.cols >= 8 && f32.rows >= 8) {
+      cv::Mat first(f32.rows, f32.cols, CV_32F, first_grey_.data());
+      cv::Mat win;
+      cv::createHanningWindow(win, f32.size(), CV_32F);
+      const cv::Point2d sh = cv::phaseCorrelate(first, f32, win);
+      max_shift_ = std::max(max_shift_, 2.0 * std::hypot(sh.x, sh.y));
+    }
+  }
   ++frames_;
   final_ = false;
   const int K = p_.max_modes;
@@ -119,7 +137,7 @@ double BackgroundModel::unstableFraction() const {
 BackgroundStatus BackgroundModel::status() const {
   if (max_dt_ > p_.max_translation || max_dr_ > p_.max_rotation) return BackgroundStatus::RobotMoved;
   if (frames_ < p_.min_frames) return BackgroundStatus::TooFewFrames;
-  if (unstableFraction() > p_.max_unstable) return BackgroundStatus::SceneChanged;
+  if (max_shift_ > p_.max_image_shift || unstableFraction() > p_.max_unstable) return BackgroundStatus::SceneChanged;
   return BackgroundStatus::Ready;
 }
 
@@ -139,13 +157,38 @@ std::string BackgroundModel::explain() const {
                     max_dt_, max_dr_, p_.max_translation, p_.max_rotation);
       break;
     case BackgroundStatus::SceneChanged:
-      std::snprintf(buf, sizeof buf,
-                    "%.0f%% of the pixels had no steady colour while the background was gathered (allowed %.0f%%): the "
-                    "camera or the scene moved; gather again",
-                    100 * unstableFraction(), 100 * p_.max_unstable);
+      if (max_shift_ > p_.max_image_shift)
+        std::snprintf(buf, sizeof buf,
+                      "the image shifted by %.1f pixels while the background was gathered (allowed %.1f): the camera "
+                      "moved; keep the robot still and gather again",
+                      max_shift_, p_.max_image_shift);
+      else
+        std::snprintf(buf, sizeof buf,
+                      "%.0f%% of the pixels had no steady colour while the background was gathered (allowed %.0f%%): "
+                      "the scene moved; gather again",
+                      100 * unstableFraction(), 100 * p_.max_unstable);
       break;
   }
   return buf;
+}
+
+std::vector<uint8_t> BackgroundModel::backgroundImage() const {
+  if (status() != BackgroundStatus::Ready) throw PerceptionError("background model not usable: " + explain(), "", "background");
+  finalise();
+  // Kept modes are stored in slot order; the strongest is the one with the largest count among them.
+  const size_t n = size_t(w_) * h_;
+  const int K = p_.max_modes;
+  std::vector<uint8_t> img(3 * n, 0);
+  for (size_t k = 0; k < n; ++k) {
+    const uint16_t* c = &count_[k * K];
+    const float* s = &sum_[k * K * 3];
+    int best = -1;
+    for (int m = 0; m < K; ++m)
+      if (c[m] > 0 && (best < 0 || c[m] > c[best])) best = m;
+    if (best < 0) continue;
+    for (int q = 0; q < 3; ++q) img[3 * k + q] = static_cast<uint8_t>(std::lround(s[3 * best + q] / c[best]));
+  }
+  return img;
 }
 
 std::vector<uint8_t> BackgroundModel::foreground(const std::vector<uint8_t>& rgb) const {

@@ -23,6 +23,8 @@ struct BackgroundParams {
   double max_rotation = 0.02;      ///< radians the robot may turn while gathering (odometry)
   double stable_fraction = 0.5;    ///< a pixel is stable when its strongest mode holds this share
   double max_unstable = 0.5;       ///< the scene changed too much when more pixels than this are unstable
+  double max_image_shift = 3.0;    ///< pixels: a frame shifted more than this from the first one (phase
+                                   ///<   correlation) means the camera moved, whatever the odometry says
 };
 
 /** \brief The state of the model after gathering. */
@@ -30,7 +32,7 @@ enum class BackgroundStatus {
   Ready,         ///< usable
   TooFewFrames,  ///< fewer than min_frames frames
   RobotMoved,    ///< the odometry moved while the frames were gathered
-  SceneChanged,  ///< too many pixels have no dominant colour (the camera or the scene moved)
+  SceneChanged,  ///< the image shifted, or too many pixels have no dominant colour (the camera or the scene moved)
 };
 
 /** \brief Name of a status ("ready", "too_few_frames", "robot_moved", "scene_changed"). */
@@ -56,12 +58,18 @@ class BackgroundModel {
    *  Ready or the size differs. */
   std::vector<uint8_t> foreground(const std::vector<uint8_t>& rgb) const;
 
+  /** \brief The strongest background colour of every pixel (3 x w x h RGB). Throws PerceptionError unless
+   *  status() is Ready. */
+  std::vector<uint8_t> backgroundImage() const;
+
   /** \brief Frames added. */
   int frames() const { return frames_; }
   /** \brief Share of pixels without a dominant mode (0..1). */
   double unstableFraction() const;
   /** \brief Largest odometry drift seen while gathering: translation (m) and rotation (rad). */
   double maxTranslation() const { return max_dt_; }
+  /** \brief Largest shift (pixels) of a frame against the first, by phase correlation. */
+  double maxImageShift() const { return max_shift_; }
   double maxRotation() const { return max_dr_; }
   int width() const { return w_; }
   int height() const { return h_; }
@@ -72,7 +80,8 @@ class BackgroundModel {
   BackgroundParams p_;
   int frames_ = 0;
   Pose2D first_;
-  double max_dt_ = 0, max_dr_ = 0;
+  double max_dt_ = 0, max_dr_ = 0, max_shift_ = 0;
+  std::vector<float> first_grey_;  // the first frame, grey, at half resolution
   std::vector<float> sum_;        // per pixel, per mode: R G B sums
   std::vector<uint16_t> count_;   // per pixel, per mode
   // Finalised background: per pixel up to max_modes colours (R G B) and how many are kept.

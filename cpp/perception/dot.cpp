@@ -26,13 +26,18 @@ inline bool inGreen(double hue, const DotParams& p) { return hue >= p.green_hue_
 
 }  // namespace
 
-DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen::Isometry3d& s2r, const DotParams& p) {
+DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen::Isometry3d& s2r, const DotParams& p,
+                     const std::vector<uint8_t>& bg) {
   if (!f.consistent()) throw PerceptionError("frame buffers do not match its size", "", "frame");
   const int W = f.width, H = f.height, N = W * H;
   if (!fg.empty() && fg.size() != size_t(N))
     throw PerceptionError("foreground mask is not " + std::to_string(W) + " x " + std::to_string(H), "", "foreground");
+  if (!bg.empty() && bg.size() != size_t(3) * N)
+    throw PerceptionError("background image is not " + std::to_string(W) + " x " + std::to_string(H) + " RGB", "", "background");
   DotResult res;
   if (!p.red && !p.green) return res;
+  const bool diff = !bg.empty();
+  const int gain_min = static_cast<int>(std::lround(255 * p.halo_gain));
 
   // HSV of the frame (OpenCV: H 0..180, S and V 0..255).
   cv::Mat rgb(H, W, CV_8UC3, const_cast<uint8_t*>(f.rgb.data()));
@@ -57,6 +62,16 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
     for (int c = 0; c < W; ++c, px += 3) {
       if (!fg.empty() && !fg[r * W + c]) continue;
       const uint8_t h = px[0], s = px[1], v = px[2];
+      if (diff) {  // the light added to the background: its colour is the laser's
+        const int k = 3 * (r * W + c);
+        const int dr = f.rgb[k] - bg[k], dg = f.rgb[k + 1] - bg[k + 1], db = f.rgb[k + 2] - bg[k + 2];
+        const int gain = std::max({dr, dg, db});
+        if (gain < gain_min) continue;
+        if (p.red && dr >= gain_min && dr >= p.band_ratio * std::max({dg, db, 0})) out[c] = 2;
+        else if (p.green && dg >= gain_min && dg >= p.band_ratio * std::max({dr, db, 0})) out[c] = 3;
+        else if (v >= core_v) out[c] = 1;
+        continue;
+      }
       const uint8_t b = band[h];
       if (v >= core_v && (s <= core_s || b)) out[c] = 1;
       else if (b && s >= halo_s && v >= halo_v) out[c] = b == 1 ? 2 : 3;
@@ -66,7 +81,7 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
   const int n = cv::connectedComponentsWithStats(cand, labels, stats, centroids, 8, CV_32S);
   if (n <= 1) return res;
   // Per component: core, red-halo and green-halo counts, the brightest value.
-  std::vector<int> ncore(n, 0), nred(n, 0), ngreen(n, 0), vmax(n, 0);
+  std::vector<int> ncore(n, 0), nred(n, 0), ngreen(n, 0), vmax(n, 0), gmax(n, 0);
   for (int r = 0; r < H; ++r) {
     const int* lab = labels.ptr<int>(r);
     const uint8_t* k = cls.ptr<uint8_t>(r);
@@ -78,11 +93,15 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
       else if (k[c] == 2) ++nred[l];
       else ++ngreen[l];
       // Tinted core pixels count for their band too (a saturated core still has the laser's hue).
-      if (k[c] == 1 && px[3 * c + 1] >= core_tint) {
+      if (!diff && k[c] == 1 && px[3 * c + 1] >= core_tint) {
         if (band[px[3 * c]] == 1) ++nred[l];
         else if (band[px[3 * c]] == 2) ++ngreen[l];
       }
       vmax[l] = std::max<int>(vmax[l], px[3 * c + 2]);
+      if (diff) {
+        const int q = 3 * (r * W + c);
+        gmax[l] = std::max({gmax[l], f.rgb[q] - bg[q], f.rgb[q + 1] - bg[q + 1], f.rgb[q + 2] - bg[q + 2]});
+      }
     }
   }
   for (int l = 1; l < n; ++l) {
@@ -97,7 +116,7 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
     if (d.area < p.min_area) { reject("area"); continue; }
     if (d.area > p.max_area) { reject("area"); continue; }
     if (std::max(bw, bh) > p.max_elongation * std::min(bw, bh)) { reject("shape"); continue; }
-    if (ncore[l] == 0) { reject("no_core"); continue; }
+    if (ncore[l] == 0 && !diff) { reject("no_core"); continue; }
     if (nred[l] + ngreen[l] == 0) { reject("no_halo"); continue; }
     // Ring around the bounding box: mean value of the pixels that are not part of this component.
     const int R = p.ring;
@@ -116,14 +135,20 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
       }
     }
     const double ring_v = ring_n ? ring_sum / ring_n : 0.0;
-    d.contrast = (vmax[l] - ring_v) / 255.0;
+    d.contrast = (diff ? gmax[l] : vmax[l] - ring_v) / 255.0;
     if (d.contrast < p.min_contrast) { reject("contrast"); continue; }
     // Sub-pixel centre: centroid weighted by the value above the ring, over the component and a 1-px border.
     double sw = 0, sr = 0, sc = 0;
     for (int r = std::max(0, y0 - 1); r <= std::min(H - 1, y0 + bh); ++r) {
       const uint8_t* px = hsv.ptr<uint8_t>(r);
       for (int c = std::max(0, x0 - 1); c <= std::min(W - 1, x0 + bw); ++c) {
-        const double w = std::max(0.0, px[3 * c + 2] - ring_v);
+        double w;
+        if (diff) {
+          const int q = 3 * (r * W + c);
+          w = std::max({0, f.rgb[q] - bg[q], f.rgb[q + 1] - bg[q + 1], f.rgb[q + 2] - bg[q + 2]});
+        } else {
+          w = std::max(0.0, px[3 * c + 2] - ring_v);
+        }
         sw += w;
         sr += w * r;
         sc += w * c;

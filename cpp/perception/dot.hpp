@@ -23,7 +23,10 @@ struct DotParams {
   double core_tint = 0.08;         ///< a core pixel this saturated in a band counts for that band's colour
   double halo_saturation = 0.30;   ///< halo pixels: in a band, saturation at least this
   double halo_value = 0.25;        ///<   and value at least this
-  double min_contrast = 0.15;      ///< brightest candidate pixel minus the mean of the ring around it
+  double min_contrast = 0.15;      ///< brightest candidate pixel minus the mean of the ring around it (or, with a
+                                   ///<   background image, the largest gain over the background), 0..1
+  double halo_gain = 0.1;          ///< with a background image: a pixel gained at least this much light, 0..1,
+  double band_ratio = 1.4;         ///<   and the laser's channel gained this many times the others' (halo)
   int min_area = 2;                ///< pixels of a candidate, at least
   int max_area = 900;              ///< pixels of a candidate, at most
   double max_elongation = 4.0;     ///< bounding-box aspect ratio, at most
@@ -59,9 +62,11 @@ struct DotResult {
 };
 
 /** \brief Detects laser dots. `foreground` (w x h, nonzero = foreground) may be empty: then every pixel is
- *  searched. The depth filters use sensor_to_robot for the height. Throws PerceptionError on size mismatch. */
+ *  searched. `background` (3 x w x h, the background model's colours) may be empty; with it the dot's colour is
+ *  that of the light it adds to the background, so a red dot on a blue surface is still red. The depth filters
+ *  use sensor_to_robot for the height. Throws PerceptionError on size mismatch. */
 DotResult detectDots(const Frame& frame, const std::vector<uint8_t>& foreground, const Eigen::Isometry3d& sensor_to_robot,
-                     const DotParams& params = {});
+                     const DotParams& params = {}, const std::vector<uint8_t>& background = {});
 
 }  // namespace perception
 }  // namespace knowbot

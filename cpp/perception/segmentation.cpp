@@ -207,15 +207,18 @@ Frame smoothDepth(const Frame& f, int max_radius, double target, double jump_abs
       any = true;
       const int r = k / W, c = k % W;
       const float tol = static_cast<float>(jump_abs + jump_rel * zc * zc);
-      double sum = 0;
-      int n = 0;
-      for (int d = -radius; d <= radius; ++d) {
-        const int rr = rows ? r : r + d, cc = rows ? c + d : c;
-        if (rr < 0 || rr >= H || cc < 0 || cc >= W) continue;
-        const float zq = in[rr * W + cc];
-        if (std::isfinite(zq) && std::abs(zq - zc) <= tol * (std::abs(d) + 1)) {
+      double sum = zc;
+      int n = 1;
+      for (int dir = -1; dir <= 1; dir += 2) {  // outwards from the centre, up to the first gap or jump
+        float prev = zc;
+        for (int d = 1; d <= radius; ++d) {
+          const int rr = rows ? r : r + dir * d, cc = rows ? c + dir * d : c;
+          if (rr < 0 || rr >= H || cc < 0 || cc >= W) break;
+          const float zq = in[rr * W + cc];
+          if (!std::isfinite(zq) || std::abs(zq - prev) > tol) break;
           sum += zq;
           ++n;
+          prev = zq;
         }
       }
       res[k] = static_cast<float>(sum / n);

@@ -73,8 +73,8 @@ SegmentResult segmentSeeded(const Frame& frame, double dot_row, double dot_col, 
  *  (the 5 % largest, at edges, left out). */
 double depthNoise(const Frame& frame);
 
-/** \brief The frame with its depth averaged over +-r(z) pixels along rows, then columns, among neighbours within
- *  jump_abs + jump_rel z^2 per pixel of the centre (depth edges stay sharp), r(z) = min(max_radius,
+/** \brief The frame with its depth averaged over +-r(z) pixels along rows, then columns, up to the first missing
+ *  depth or jump of more than jump_abs + jump_rel z^2 (depth edges stay sharp), r(z) = min(max_radius,
  *  floor(k z^2 / target)) with k = depthNoise(frame); points stay on their rays. Returns the k used. */
 Frame smoothDepth(const Frame& frame, int max_radius, double target, double jump_abs, double jump_rel, double* k = nullptr);
 

@@ -17,13 +17,13 @@ const char* outcomeName(TagOutcome o) {
 }
 
 TagResult Tagger::tag(const Frame& f, const std::vector<double>& dot, const std::vector<uint8_t>& fg, const Pose2D& robot,
-                      const Eigen::Isometry3d& s2r) const {
+                      const Eigen::Isometry3d& s2r, const std::vector<uint8_t>& bg) const {
   if (!f.consistent()) throw PerceptionError("frame buffers do not match its size", "", "frame");
   if (!dot.empty() && dot.size() != 2) throw PerceptionError("the dot is (row, col)", "", "dot");
   TagResult res;
   if (dot.empty()) {
     res.detected = true;
-    res.dots = detectDots(f, fg, s2r, p_.dot);
+    res.dots = detectDots(f, fg, s2r, p_.dot, bg);
     if (res.dots.outcome == DotOutcome::None) {
       res.outcome = TagOutcome::NoDot;
       res.message = "no laser dot found: point at the object and hold the pointer still";

@@ -51,9 +51,11 @@ class Tagger {
  public:
   explicit Tagger(const TagParams& params = {}) : p_(params) {}
   /** \brief Tags the object under the dot. dot: {row, col} or empty to detect it (on `foreground` when not
-   *  empty). robot: the robot's pose in the map; sensor_to_robot: the camera's extrinsics. */
+   *  empty, with the background model's colours when `background` is not empty). robot: the robot's pose in
+   *  the map; sensor_to_robot: the camera's extrinsics. */
   TagResult tag(const Frame& frame, const std::vector<double>& dot, const std::vector<uint8_t>& foreground,
-                const Pose2D& robot, const Eigen::Isometry3d& sensor_to_robot) const;
+                const Pose2D& robot, const Eigen::Isometry3d& sensor_to_robot,
+                const std::vector<uint8_t>& background = {}) const;
   const TagParams& params() const { return p_; }
 
  private:

@@ -345,6 +345,9 @@ void testDots() {
       CHECK(std::hypot(r.candidates[0].row - d.dot_row, r.candidates[0].col - d.dot_col) < 0.5);
       CHECK(r.candidates[0].has_depth && std::abs(r.candidates[0].range - 2.5) < 0.3);
     }
+    const DotResult rb = detectDots(f, bg.foreground(d.rgb), cam.sensor_to_robot, DotParams{}, bg.backgroundImage());
+    CHECK(rb.outcome == DotOutcome::One && rb.candidates[0].colour == colour &&
+          std::hypot(rb.candidates[0].row - d.dot_row, rb.candidates[0].col - d.dot_col) < 0.5);
     // Without the background model (every pixel searched) the dot is still found on this scene.
     const DotResult all = detectDots(f, {}, cam.sensor_to_robot);
     CHECK(all.outcome == DotOutcome::One);
@@ -417,7 +420,9 @@ void testSegmentation() {
   SimObject top = box(2.0, 0.05, kPi - 0.3, 0.3, 0.3, 0.3, {{40, 180, 60}});
   top.z = 0.4;
   stack.objects.push_back(top);
-  const SimFrame st = render(stack, cam, Pose2D{}, pointAt({2.0, 0.05, 0.7}), noise(15));
+  // (The top face is seen at a grazing angle, without depth: point at the front.)
+  const SimFrame st = render(stack, cam, Pose2D{},
+                             pointAt({2.0 + 0.15 * std::cos(kPi - 0.3), 0.05 + 0.15 * std::sin(kPi - 0.3), 0.55}), noise(15));
   CHECK(st.dot_object == 1);
   const SegmentResult ss = segmentSeeded(st.frame(cam.K), st.dot_row, st.dot_col);
   CHECK(ss.outcome == SegmentOutcome::Object && dr(ss, st, 1) > 0.9 && far(ss, st, 1) < 0.05);
@@ -433,16 +438,16 @@ void testMeasures() {
   }
   // A box seen obliquely: W, H, D, the bearing of the pointed face and the centre, in the robot frame.
   SimScene sc;
-  sc.objects.push_back(box(2.2, 0.3, kPi + 0.4, 0.8, 0.5, 0.9, {{40, 80, 200}}));
+  sc.objects.push_back(box(2.2, 0.3, kPi + 0.7, 0.8, 0.5, 0.9, {{40, 80, 200}}));
   CameraModel cam = camera(0.25);
-  const Eigen::Vector3d front(2.2 + 0.25 * std::cos(kPi + 0.4), 0.3 + 0.25 * std::sin(kPi + 0.4), 0.5);
+  const Eigen::Vector3d front(2.2 + 0.25 * std::cos(kPi + 0.7), 0.3 + 0.25 * std::sin(kPi + 0.7), 0.5);
   const SimFrame d = render(sc, cam, Pose2D{}, pointAt(front), noise(21));
   const Frame f = d.frame(cam.K);
   const SegmentResult s = segmentSeeded(f, d.dot_row, d.dot_col);
   CHECK(s.outcome == SegmentOutcome::Object);
   const ObjectMeasures m = measureObject(f, s, cam.sensor_to_robot);
   CHECK(std::abs(m.width - 0.8) < 0.05 && std::abs(m.depth - 0.5) < 0.05 && std::abs(m.height - 0.9) < 0.05);
-  CHECK(m.theta_source == "normal" && std::abs(wrapAngle(m.theta - (kPi + 0.4))) < 3 * kPi / 180);
+  CHECK(m.theta_source == "normal" && std::abs(wrapAngle(m.theta - (kPi + 0.7))) < 3 * kPi / 180);
   CHECK(std::hypot(m.centre.x() - 2.2, m.centre.y() - 0.3) < 0.05 && m.on_support);
   CHECK(m.colour == "blue" && m.colour_share > 0.8);
   // The whole pipeline with a robot pose: the map-frame pose of the object.
@@ -452,14 +457,14 @@ void testMeasures() {
   const Eigen::Vector3d c_map = r2m * Eigen::Vector3d(2.2, 0.3, 0);
   world.objects[0].x = c_map.x();
   world.objects[0].y = c_map.y();
-  world.objects[0].theta = kPi + 0.4 + 0.5;
+  world.objects[0].theta = kPi + 0.7 + 0.5;
   LaserPointer lp = pointAt(r2m * front);
   lp.origin = r2m * lp.origin;
   const SimFrame dm = render(world, cam, robot, lp, noise(22));
   const TagResult t = Tagger().tag(dm.frame(cam.K), {dm.dot_row, dm.dot_col}, {}, robot, cam.sensor_to_robot);
   CHECK(t.outcome == TagOutcome::Tagged);
   CHECK(std::hypot(t.x - c_map.x(), t.y - c_map.y()) < 0.05);
-  CHECK(std::abs(wrapAngle(t.theta - (kPi + 0.9))) < 3 * kPi / 180);
+  CHECK(std::abs(wrapAngle(t.theta - (kPi + 1.2))) < 3 * kPi / 180);
   CHECK(t.view.width > 100 && t.view.height > 100);
   // A cylinder: its diameter and centre.
   SimScene cyl;
@@ -480,13 +485,16 @@ void testMeasures() {
   BackgroundModel bg(640, 480);
   for (unsigned q = 0; q < 6; ++q) bg.add(render(sc, cam, Pose2D{}, {}, noise(30 + q)).rgb, Pose2D{});
   const SimFrame nd = render(sc, cam, Pose2D{}, {}, noise(40));
-  CHECK(Tagger().tag(nd.frame(cam.K), {}, bg.foreground(nd.rgb), Pose2D{}, cam.sensor_to_robot).outcome == TagOutcome::NoDot);
+  const std::vector<uint8_t> bgi = bg.backgroundImage();
+  CHECK(Tagger().tag(nd.frame(cam.K), {}, bg.foreground(nd.rgb), Pose2D{}, cam.sensor_to_robot, bgi).outcome ==
+        TagOutcome::NoDot);
   SimFrame two = render(sc, cam, Pose2D{}, pointAt(front), noise(41));
   drawLaserDot(two.rgb, 640, 480, two.dot_row - 30, two.dot_col + 30, LaserDotStyle{});
-  CHECK(Tagger().tag(two.frame(cam.K), {}, bg.foreground(two.rgb), Pose2D{}, cam.sensor_to_robot).outcome ==
+  CHECK(Tagger().tag(two.frame(cam.K), {}, bg.foreground(two.rgb), Pose2D{}, cam.sensor_to_robot, bgi).outcome ==
         TagOutcome::SeveralDots);
   const SimFrame one = render(sc, cam, Pose2D{}, pointAt(front), noise(42));
-  const TagResult td = Tagger().tag(one.frame(cam.K), {}, bg.foreground(one.rgb), Pose2D{}, cam.sensor_to_robot);
+  const TagResult td = Tagger().tag(one.frame(cam.K), {}, bg.foreground(one.rgb), Pose2D{}, cam.sensor_to_robot, bgi);
+  CHECK(td.detected && std::hypot(td.dot_row - one.dot_row, td.dot_col - one.dot_col) < 0.5);
   CHECK(td.outcome == TagOutcome::Tagged && td.detected && std::abs(td.measures.width - 0.8) < 0.05);
 }
 
