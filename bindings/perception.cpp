@@ -167,6 +167,11 @@ ParamTable tagTable(TagParams& p) {
   t.add("measure.vertical_normal", m.vertical_normal);
   t.add("measure.support_gap", m.support_gap);
   t.add("measure.dot_exclusion", m.dot_exclusion);
+  t.add("measure.front_only", m.front_only);
+  t.add("measure.max_assumed_depth", m.max_assumed_depth);
+  t.add("measure.cylinder_rms", m.cylinder_rms);
+  t.add("measure.cylinder_min_arc", m.cylinder_min_arc);
+  t.add("measure.cylinder_width_error", m.cylinder_width_error);
   t.add("measure.view_resolution", m.view_resolution);
   t.add("measure.view_border", m.view_border);
   t.add("fx", p.fx);
@@ -291,6 +296,9 @@ py::dict measuresDict(const ObjectMeasures& m) {
   d["width"] = m.width;
   d["height"] = m.height;
   d["depth"] = m.depth;
+  d["visible_depth"] = m.visible_depth;
+  d["depth_observed"] = m.depth_observed;
+  d["shape"] = m.shape;
   d["theta"] = m.theta;
   d["theta_source"] = m.theta_source;
   d["centre"] = std::vector<double>{m.centre.x(), m.centre.y(), m.centre.z()};

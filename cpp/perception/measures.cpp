@@ -113,9 +113,75 @@ ObjectMeasures measureObject(const Frame& f, const SegmentResult& seg, const Eig
     }
   }
   m.width = x1 - x0;
-  m.depth = y1 - y0;
+  m.visible_depth = y1 - y0;
+  m.depth = m.visible_depth;
   m.height = z1 - z0;
   centre_n.z() = (z0 + z1) / 2;
+  // A vertical cylinder: its horizontal profile is an arc of a circle about W wide; the centre is the circle's.
+  {
+    const size_t step = std::max<size_t>(1, pts.size() / 4000);
+    Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d b = Eigen::Vector3d::Zero();
+    std::vector<Eigen::Vector2d> prof;
+    const double below_top = z1 - std::max(0.02, 0.05 * (z1 - z0));  // a visible top cap is no part of the profile
+    for (size_t k = 0; k < pts.size(); k += step) {
+      const Eigen::Vector3d r = N * pts[k];
+      if (r.z() > below_top) continue;
+      const Eigen::Vector3d row(r.x(), r.y(), 1.0);
+      A += row * row.transpose();
+      b += row * -(r.x() * r.x() + r.y() * r.y());
+      prof.emplace_back(r.x(), r.y());
+    }
+    const Eigen::Vector3d sol = A.ldlt().solve(b);
+    const double cx = -sol(0) / 2, cy = -sol(1) / 2, rr = sol(0) * sol(0) / 4 + sol(1) * sol(1) / 4 - sol(2);
+    if (prof.size() >= 20 && sol.allFinite() && rr > 0) {
+      const double R = std::sqrt(rr);
+      double e2 = 0;
+      for (const auto& q : prof) {
+        const double e = std::hypot(q.x() - cx, q.y() - cy) - R;
+        e2 += e * e;
+      }
+      const double rms = std::sqrt(e2 / prof.size());
+      // The arc seen must span a good part of the circle (a flat face fits a huge circle over a tiny angle).
+      Eigen::Vector2d mid = Eigen::Vector2d::Zero();
+      for (const auto& q : prof) mid += q;
+      mid /= double(prof.size());
+      const double a0 = std::atan2(mid.y() - cy, mid.x() - cx);
+      double amin = 0, amax = 0;
+      for (const auto& q : prof) {
+        const double a = wrapAngle(std::atan2(q.y() - cy, q.x() - cx) - a0);
+        amin = std::min(amin, a);
+        amax = std::max(amax, a);
+      }
+      const double chord = std::hypot(m.width, m.visible_depth);
+      if (rms < std::max(p.cylinder_rms, 0.03 * R) && amax - amin >= p.cylinder_min_arc * kPi / 180 &&
+          2 * R <= (1 + p.cylinder_width_error) * chord && cy < y1) {
+        m.shape = "cylinder";
+        m.width = m.depth = 2 * R;
+        centre_n.x() = cx;
+        centre_n.y() = cy;
+      }
+    }
+  }
+  // Only the front seen: the depth is the gap to a wall behind, parallel to the front, else W (at most the cap).
+  if (m.shape == "box" && m.visible_depth < p.front_only * m.width) {
+    m.depth_observed = false;
+    double wall_gap = -1;
+    const Eigen::Vector3d front_n = N.transpose() * Eigen::Vector3d::UnitY();  // the front normal, robot frame
+    const Eigen::Vector3d front_pt = N.transpose() * Eigen::Vector3d(centre_n.x(), y1, centre_n.z());
+    for (size_t q = 0; q < seg.planes.planes.size(); ++q) {
+      if (q >= seg.plane_role.size() || seg.plane_role[q] != 0) continue;
+      const Plane& pl = seg.planes.planes[q];
+      const Eigen::Vector3d n = R * pl.normal.cast<double>();
+      if (n.dot(front_n) < 0.9) continue;
+      const double dr = pl.d - n.dot(s2r.translation());
+      const double gap = n.dot(front_pt) + dr;  // the front's height above the wall plane
+      if (gap > m.visible_depth && gap <= p.max_assumed_depth && (wall_gap < 0 || gap < wall_gap)) wall_gap = gap;
+    }
+    const double assumed = wall_gap > 0 ? wall_gap : std::min(m.width, p.max_assumed_depth);
+    m.depth = std::max(m.visible_depth, assumed);
+    centre_n.y() = y1 - m.depth / 2;
+  }
   m.centre = N.transpose() * centre_n;
 
   // Colour: the majority name over the object's pixels, the dot's own light left out.

@@ -20,6 +20,11 @@ struct MeasureParams {
   double support_gap = 0.05;       ///< metres: an object whose lowest point is this close above a horizontal
                                    ///<   discarded plane stands on it, and its height reaches down to it
   int dot_exclusion = 6;           ///< pixels around the dot left out of the colour (the dot's own light)
+  double front_only = 0.3;         ///< visible depth below this share of the width: only the front was seen
+  double max_assumed_depth = 1.2;  ///< metres: then the depth is the gap to the wall behind, at most this (or W)
+  double cylinder_rms = 0.008;     ///< metres: a horizontal profile this close to a circle (or 3 % of its radius),
+  double cylinder_min_arc = 100;   ///<   seen over at least this many degrees, with a diameter at most
+  double cylinder_width_error = 0.25;  ///<   (1 + this) x the profile's extent, is a vertical cylinder
   double view_resolution = 0.003;  ///< metres per pixel of the normalised view
   int view_border = 16;            ///< pixels of border around the normalised view
 };
@@ -34,7 +39,11 @@ int colourIndex(uint8_t r, uint8_t g, uint8_t b);
 struct ObjectMeasures {
   double width = 0;      ///< W: extent across the front (after the rotation by pi/2 - theta)
   double height = 0;     ///< H: vertical extent (down to the support plane when the object stands on one)
-  double depth = 0;      ///< D: visible extent along the front's normal
+  double depth = 0;      ///< D: extent along the front's normal (seen, or assumed when only the front is seen)
+  double visible_depth = 0;            ///< the extent along the normal actually seen
+  bool depth_observed = true;          ///< false: only the front was seen, depth is the gap to the wall behind or W
+  std::string shape = "box";           ///< "box" or "cylinder" (a circular horizontal profile: W = D = its diameter,
+                                       ///<   the centre its centre)
   double theta = 0;      ///< bearing of the object's front (outward normal), robot frame
   std::string theta_source;            ///< "normal" (the surface at the dot) or "view" (a top face: towards the robot)
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();   ///< centre of the box W x H x D, robot frame

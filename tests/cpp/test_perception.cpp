@@ -449,6 +449,7 @@ void testMeasures() {
   CHECK(std::abs(m.width - 0.8) < 0.05 && std::abs(m.depth - 0.5) < 0.05 && std::abs(m.height - 0.9) < 0.05);
   CHECK(m.theta_source == "normal" && std::abs(wrapAngle(m.theta - (kPi + 0.7))) < 3 * kPi / 180);
   CHECK(std::hypot(m.centre.x() - 2.2, m.centre.y() - 0.3) < 0.05 && m.on_support);
+  CHECK(m.depth_observed && m.shape == "box");
   CHECK(m.colour == "blue" && m.colour_share > 0.8);
   // The whole pipeline with a robot pose: the map-frame pose of the object.
   const Pose2D robot{3.0, -1.0, 0.5};
@@ -480,7 +481,15 @@ void testMeasures() {
   const TagResult tc = Tagger().tag(dc.frame(cam.K), {dc.dot_row, dc.dot_col}, {}, Pose2D{}, cam.sensor_to_robot);
   CHECK(tc.outcome == TagOutcome::Tagged);
   CHECK(std::abs(tc.measures.width - 0.38) < 0.05 && std::abs(tc.measures.height - 0.6) < 0.05);
-  CHECK(std::hypot(tc.x - 2.0, tc.y + 0.2) < 0.15 && tc.measures.colour == "green");
+  CHECK(tc.measures.shape == "cylinder" && std::abs(tc.measures.depth - 0.38) < 0.05);
+  CHECK(std::hypot(tc.x - 2.0, tc.y + 0.2) < 0.05 && tc.measures.colour == "green");
+  // A cabinet seen head-on: only its front is seen; its depth is the gap to the wall behind it.
+  SimScene cab = cabinetScene();
+  const SimFrame dh = render(cab, cam, Pose2D{}, pointAt({2.45, 0.3, 0.6}), noise(24));
+  const TagResult th = Tagger().tag(dh.frame(cam.K), {dh.dot_row, dh.dot_col}, {}, Pose2D{}, cam.sensor_to_robot);
+  CHECK(th.outcome == TagOutcome::Tagged && !th.measures.depth_observed && th.measures.shape == "box");
+  CHECK(std::abs(th.measures.depth - 0.5) < 0.05 && std::hypot(th.x - 2.7, th.y - 0.1) < 0.05);
+  CHECK(std::abs(th.measures.width - 1.0) < 0.05 && std::abs(th.measures.height - 1.2) < 0.05);
   // Outcomes of the facade: no dot, several dots.
   BackgroundModel bg(640, 480);
   for (unsigned q = 0; q < 6; ++q) bg.add(render(sc, cam, Pose2D{}, {}, noise(30 + q)).rgb, Pose2D{});

@@ -1,0 +1,90 @@
+"""The instance signature: what the robot memorises about a tagged object (thesis §3.3.1), ready for the
+knowledge base."""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from knowbot.errors import KnowbotError
+
+
+@dataclass
+class InstanceSignature:
+    """A tagged object instance.
+
+    Attributes:
+        label, concept: the name the user gave and its class, when known (``None`` until named).
+        x, y: the object's centre in the map frame, metres.
+        theta: its front's bearing (outward normal) in the map frame, radians.
+        width, height, depth: W across the front, H vertical, D along the front's normal, metres, measured after
+            rotating the cloud by pi/2 - theta about the vertical. D is the extent seen; when only the front is
+            seen (``depth_observed`` false) it is the gap to the wall behind the object, else W (at most 1.2 m).
+        colour: one of red, orange, yellow, green, blue, purple, brown, black, white, grey.
+        mask: (H, W) bool, the object's pixels in the input frame.
+        points: 3-D points in the object.
+        dot: the laser dot's pixel (row, col), 0-based, sub-pixel.
+        z: height of the centre above the floor, metres.
+        colour_share: share of the object's pixels that have ``colour``.
+        theta_source: ``"normal"`` (the surface at the dot) or ``"view"`` (a top face: towards the robot).
+        shape: ``"box"`` or ``"cylinder"`` (a circular horizontal profile: centre and D from the circle).
+        depth_observed: whether D was seen (a side, or the curve of a cylinder) rather than assumed.
+    """
+    label: str | None
+    concept: str | None
+    x: float
+    y: float
+    theta: float
+    width: float
+    height: float
+    depth: float
+    colour: str
+    mask: np.ndarray = field(repr=False)
+    points: int
+    dot: tuple[float, float]
+    z: float = 0.0
+    colour_share: float = 0.0
+    theta_source: str = "normal"
+    shape: str = "box"
+    depth_observed: bool = True
+
+    def to_dict(self, *, mask: bool = False) -> dict[str, Any]:
+        """A JSON-ready dict; the mask as its pixel count and bounding box (or the full 0/1 rows with mask=True)."""
+        rows, cols = np.nonzero(self.mask)
+        d: dict[str, Any] = {
+            "label": self.label, "concept": self.concept,
+            "x": round(self.x, 4), "y": round(self.y, 4), "theta": round(self.theta, 4),
+            "width": round(self.width, 4), "height": round(self.height, 4), "depth": round(self.depth, 4),
+            "z": round(self.z, 4), "colour": self.colour, "colour_share": round(self.colour_share, 3),
+            "theta_source": self.theta_source, "shape": self.shape, "depth_observed": self.depth_observed,
+            "points": self.points,
+            "dot": [round(self.dot[0], 2), round(self.dot[1], 2)],
+            "mask": {"height": int(self.mask.shape[0]), "width": int(self.mask.shape[1]), "pixels": int(rows.size),
+                     "bbox": ([int(rows.min()), int(cols.min()), int(rows.max()), int(cols.max())]
+                              if rows.size else None)},
+        }
+        if mask:
+            d["mask"]["rows"] = self.mask.astype(np.uint8).tolist()
+        return d
+
+    def named(self, label: str, concept: str | None = None) -> "InstanceSignature":
+        """The same signature with a label (and class)."""
+        if not isinstance(label, str) or not label.strip():
+            raise KnowbotError("a label must be a non-empty string", field="label")
+        return InstanceSignature(label, concept if concept is not None else self.concept, self.x, self.y, self.theta,
+                                 self.width, self.height, self.depth, self.colour, self.mask, self.points, self.dot,
+                                 self.z, self.colour_share, self.theta_source, self.shape, self.depth_observed)
+
+    def as_world_object(self):
+        """The object as a :class:`knowbot.world.WorldObject` (the map layer's object entry).
+
+        Raises:
+            KnowbotError: the signature has no label or concept yet.
+        """
+        from knowbot.world import WorldObject
+
+        if not self.label or not self.concept:
+            raise KnowbotError("name the object first (label and concept) to place it in the world", field="label")
+        return WorldObject(self.label, self.concept, self.x, self.y, self.theta, self.width, self.depth, self.height,
+                           self.colour)
