@@ -161,7 +161,6 @@ ParamTable tagTable(TagParams& p) {
   t.add("segment.max_object_size", s.max_object_size);
   t.add("segment.min_points", s.min_points);
   t.add("segment.structure_plane_fraction", s.structure_plane_fraction);
-  t.add("segment.structure_borders", s.structure_borders);
   MeasureParams& m = p.measure;
   t.add("measure.trim", m.trim);
   t.add("measure.vertical_normal", m.vertical_normal);
@@ -211,6 +210,7 @@ BackgroundParams backgroundParamsFrom(const py::dict& d) {
       {"stable_fraction", [&](const py::handle& v) { p.stable_fraction = v.cast<double>(); }},
       {"max_unstable", [&](const py::handle& v) { p.max_unstable = v.cast<double>(); }},
       {"max_image_shift", [&](const py::handle& v) { p.max_image_shift = v.cast<double>(); }},
+      {"neighbourhood", [&](const py::handle& v) { p.neighbourhood = v.cast<int>(); }},
   };
   for (auto item : d) {
     const std::string key = item.first.cast<std::string>();
@@ -518,16 +518,18 @@ void bind_perception(py::module_& m) {
            })
       .def(
           "foreground",
-          [](const BackgroundModel& b, const CArray<uint8_t>& rgb) {
+          [](const BackgroundModel& b, const CArray<uint8_t>& rgb, bool with_reference) -> py::object {
             checkImage(rgb, 3, "rgb", b.height(), b.width());
-            std::vector<uint8_t> v(rgb.data(), rgb.data() + rgb.size()), fg;
+            std::vector<uint8_t> v(rgb.data(), rgb.data() + rgb.size()), fg, ref;
             {
               py::gil_scoped_release nogil;
-              fg = guard([&] { return b.foreground(v); });
+              fg = guard([&] { return b.foreground(v, with_reference ? &ref : nullptr); });
             }
-            return image(fg, b.height(), b.width());
+            if (!with_reference) return image(fg, b.height(), b.width());
+            return py::make_tuple(image(fg, b.height(), b.width()), image(ref, b.height(), b.width(), 3));
           },
-          py::arg("rgb"));
+          py::arg("rgb"), py::arg("with_reference") = false,
+          "Foreground mask (h, w) uint8, 255 = foreground; with_reference: (mask, the nearest background colours).");
 
   m.def(
       "detect_dots",
@@ -562,6 +564,26 @@ void bind_perception(py::module_& m) {
       },
       py::arg("rgb"), py::arg("xyz"), py::arg("row"), py::arg("col"), py::arg("params") = py::dict(),
       "Seeded segmentation at the dot (row, col): dict(outcome, message, mask, points, seed, planes, ...).");
+
+  m.def(
+      "extract_planes",
+      [](const CArray<float>& xyz, const py::dict& params) {
+        checkImage(xyz, 3, "xyz");
+        Frame f;
+        f.height = static_cast<int>(xyz.shape(0));
+        f.width = static_cast<int>(xyz.shape(1));
+        f.xyz.assign(xyz.data(), xyz.data() + xyz.size());
+        f.rgb.assign(size_t(3) * f.size(), 0);
+        const TagParams p = tagParamsFrom(params);
+        PlaneSet ps;
+        {
+          py::gil_scoped_release nogil;
+          ps = guard([&] { return extractPlanes(f, p.segment.planes); });
+        }
+        return py::make_tuple(planesList(ps, {}), image(ps.pixel_plane, f.height, f.width));
+      },
+      py::arg("xyz"), py::arg("params") = py::dict(),
+      "The dominant planes (RANSAC), largest first, and per pixel the index of its plane (-1 none).");
 
   m.def(
       "pixel_normals",

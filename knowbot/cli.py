@@ -14,6 +14,7 @@ from knowbot.errors import KnowbotError
 
 # Modules whose ``cli.register`` adds commands (one line each; keep the order of ``knowbot --help``).
 COMMAND_MODULES: tuple[str, ...] = (
+    "perception",
 )
 
 

@@ -191,7 +191,7 @@ std::vector<uint8_t> BackgroundModel::backgroundImage() const {
   return img;
 }
 
-std::vector<uint8_t> BackgroundModel::foreground(const std::vector<uint8_t>& rgb) const {
+std::vector<uint8_t> BackgroundModel::foreground(const std::vector<uint8_t>& rgb, std::vector<uint8_t>* reference) const {
   const size_t n = size_t(w_) * h_;
   if (rgb.size() != 3 * n)
     throw PerceptionError("frame is not " + std::to_string(w_) + " x " + std::to_string(h_) + " RGB like the background",
@@ -199,17 +199,38 @@ std::vector<uint8_t> BackgroundModel::foreground(const std::vector<uint8_t>& rgb
   const BackgroundStatus st = status();
   if (st != BackgroundStatus::Ready) throw PerceptionError("background model not usable: " + explain(), "", "background");
   finalise();
-  const int K = p_.max_modes, tol = p_.match_tolerance;
+  const int K = p_.max_modes, tol = p_.match_tolerance, R = std::clamp(p_.neighbourhood, 0, 3);
   std::vector<uint8_t> fg(n, 255);
-  for (size_t k = 0; k < n; ++k) {
-    const int r = rgb[3 * k], g = rgb[3 * k + 1], b = rgb[3 * k + 2];
-    const uint8_t* m = &bg_[k * K * 3];
-    for (int q = 0; q < nbg_[k]; ++q, m += 3)
-      if (std::abs(m[0] - r) <= tol && std::abs(m[1] - g) <= tol && std::abs(m[2] - b) <= tol) {
-        fg[k] = 0;
-        break;
-      }
-  }
+  if (reference) reference->assign(3 * n, 0);
+  for (int r = 0; r < h_; ++r)
+    for (int c = 0; c < w_; ++c) {
+      const size_t k = size_t(r) * w_ + c;
+      const int cr = rgb[3 * k], cg = rgb[3 * k + 1], cb = rgb[3 * k + 2];
+      int best = 1 << 30;
+      const uint8_t* bestm = nullptr;
+      // The pixel's own modes first (the common case ends here), then its neighbours'.
+      for (int ring = 0; ring <= R && best > tol; ++ring)
+        for (int dr = -ring; dr <= ring; ++dr)
+          for (int dc = -ring; dc <= ring; ++dc) {
+            if (std::max(std::abs(dr), std::abs(dc)) != ring) continue;
+            const int rr = r + dr, cc = c + dc;
+            if (rr < 0 || rr >= h_ || cc < 0 || cc >= w_) continue;
+            const size_t q = size_t(rr) * w_ + cc;
+            const uint8_t* m = &bg_[q * K * 3];
+            for (int j = 0; j < nbg_[q]; ++j, m += 3) {
+              const int d = std::max({std::abs(m[0] - cr), std::abs(m[1] - cg), std::abs(m[2] - cb)});
+              if (d < best) {
+                best = d;
+                bestm = m;
+              }
+            }
+          }
+      if (best <= tol) fg[k] = 0;
+      if (reference && bestm)
+        for (int j = 0; j < 3; ++j) (*reference)[3 * k + j] = bestm[j];
+      else if (reference)
+        for (int j = 0; j < 3; ++j) (*reference)[3 * k + j] = rgb[3 * k + j];
+    }
   return fg;
 }
 

@@ -14,10 +14,11 @@ namespace perception {
 
 /** \brief Parameters of the background model (colour distances in 0..255 units, max over R, G, B). */
 struct BackgroundParams {
-  int max_modes = 4;               ///< modes kept per pixel, 1..8
+  int max_modes = 5;               ///< modes kept per pixel, 1..8
   int mode_tolerance = 20;         ///< a sample joins a mode within this distance, 1..255
-  double min_mode_fraction = 0.15; ///< a mode is background when it holds this share of the samples, (0, 1]
+  double min_mode_fraction = 0.1;  ///< a mode is background when it holds this share of the samples, (0, 1]
   int match_tolerance = 30;        ///< a pixel is background within this distance of a background mode
+  int neighbourhood = 1;           ///<   of itself or of a pixel this close (a camera that shakes a little), 0..3
   int min_frames = 5;              ///< frames needed before the model is usable
   double max_translation = 0.02;   ///< metres the robot may drift while gathering (odometry)
   double max_rotation = 0.02;      ///< radians the robot may turn while gathering (odometry)
@@ -54,9 +55,10 @@ class BackgroundModel {
   /** \brief A sentence explaining the status. */
   std::string explain() const;
 
-  /** \brief Foreground mask (w x h, 255 = foreground) of a frame. Throws PerceptionError unless status() is
-   *  Ready or the size differs. */
-  std::vector<uint8_t> foreground(const std::vector<uint8_t>& rgb) const;
+  /** \brief Foreground mask (w x h, 255 = foreground) of a frame. With `reference`, also the background colour
+   *  nearest to each pixel's colour among the modes of its neighbourhood (3 x w x h): the frame minus it is the
+   *  light a laser dot added. Throws PerceptionError unless status() is Ready or the size differs. */
+  std::vector<uint8_t> foreground(const std::vector<uint8_t>& rgb, std::vector<uint8_t>* reference = nullptr) const;
 
   /** \brief The strongest background colour of every pixel (3 x w x h RGB). Throws PerceptionError unless
    *  status() is Ready. */

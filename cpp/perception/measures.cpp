@@ -155,11 +155,16 @@ ObjectMeasures measureObject(const Frame& f, const SegmentResult& seg, const Eig
       }
       const double chord = std::hypot(m.width, m.visible_depth);
       if (rms < std::max(p.cylinder_rms, 0.03 * R) && amax - amin >= p.cylinder_min_arc * kPi / 180 &&
-          2 * R <= (1 + p.cylinder_width_error) * chord && cy < y1) {
+          2 * R <= (1 + p.cylinder_width_error) * chord && 2 * R >= 0.6 * chord && cy < y1) {
         m.shape = "cylinder";
         m.width = m.depth = 2 * R;
         centre_n.x() = cx;
         centre_n.y() = cy;
+        // Its front is where it was pointed: the direction from the axis to the dot (the normal there, without
+        // the noise of a normal fitted on a small curved patch).
+        const Eigen::Vector3d dn = N * m.dot;
+        m.theta = wrapAngle(std::atan2(dn.y() - cy, dn.x() - cx) - (kPi / 2 - m.theta));
+        m.theta_source = "axis";
       }
     }
   }

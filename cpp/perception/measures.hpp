@@ -23,7 +23,7 @@ struct MeasureParams {
   double front_only = 0.3;         ///< visible depth below this share of the width: only the front was seen
   double max_assumed_depth = 1.2;  ///< metres: then the depth is the gap to the wall behind, at most this (or W)
   double cylinder_rms = 0.008;     ///< metres: a horizontal profile this close to a circle (or 3 % of its radius),
-  double cylinder_min_arc = 100;   ///<   seen over at least this many degrees, with a diameter at most
+  double cylinder_min_arc = 100;   ///<   seen over at least this many degrees, with a diameter between 0.6 and
   double cylinder_width_error = 0.25;  ///<   (1 + this) x the profile's extent, is a vertical cylinder
   double view_resolution = 0.003;  ///< metres per pixel of the normalised view
   int view_border = 16;            ///< pixels of border around the normalised view
@@ -45,7 +45,8 @@ struct ObjectMeasures {
   std::string shape = "box";           ///< "box" or "cylinder" (a circular horizontal profile: W = D = its diameter,
                                        ///<   the centre its centre)
   double theta = 0;      ///< bearing of the object's front (outward normal), robot frame
-  std::string theta_source;            ///< "normal" (the surface at the dot) or "view" (a top face: towards the robot)
+  std::string theta_source;            ///< "normal" (the surface at the dot), "view" (a top face: towards the robot)
+                                       ///<   or "axis" (a cylinder: from its axis towards the dot)
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();   ///< centre of the box W x H x D, robot frame
   Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< normal at the dot, robot frame
   Eigen::Vector3d dot = Eigen::Vector3d::Zero();      ///< the dot's 3-D point, robot frame

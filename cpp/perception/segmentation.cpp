@@ -408,13 +408,12 @@ SegmentResult segmentSeeded(const Frame& raw, double dot_row, double dot_col, co
     if (res.seed_plane >= 0 && res.planes.pixel_plane[k] == res.seed_plane) ++on_seed_plane;
   }
   res.points = static_cast<int>(region.size());
-  int nb = 0;
-  for (int b = 0; b < 4; ++b) nb += (res.borders >> b) & 1;
+  const bool spans = (res.borders & 3) == 3 || (res.borders & 12) == 12;
   const bool planar = res.seed_plane >= 0 && on_seed_plane >= p.structure_plane_fraction * res.points;
   if (res.points < p.min_points) {
     res.outcome = SegmentOutcome::TooSmall;
     res.message = "only " + std::to_string(res.points) + " points could be reached from the dot: point at the middle of the object";
-  } else if (planar && (nb >= p.structure_borders || hit_limit)) {
+  } else if (planar && (spans || hit_limit)) {
     res.outcome = SegmentOutcome::OnStructure;
     res.message = "the dot is on a large plane that leaves the image (a floor, a wall or a table top), not on an object";
   } else {

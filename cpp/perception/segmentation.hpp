@@ -34,8 +34,8 @@ struct SegmentParams {
   double behind_margin = 0.03;     ///< metres behind the tangent plane before that rule applies
   double max_object_size = 3.0;    ///< metres from the dot: the region never grows farther
   int min_points = 30;             ///< fewer points reached from the dot is "too small"
-  double structure_plane_fraction = 0.8;  ///< a region this much on one large plane that ...
-  int structure_borders = 2;       ///<   touches this many image borders is a floor, wall or table top
+  double structure_plane_fraction = 0.8;  ///< a region this much on one large plane that spans the image
+                                   ///<   (left to right or top to bottom) is a floor, wall or table top
 };
 
 /** \brief Outcome of a seeded segmentation. */

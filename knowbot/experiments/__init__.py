@@ -104,6 +104,7 @@ def run(name: str, data: str | Path | None = None, out: str | Path | None = None
 
 def _load_all() -> None:
     from knowbot.experiments import maps  # noqa: F401  (registers table-3.1, table-3.2, rooms)
+    from knowbot.experiments import perception  # noqa: F401  (table-3.3, dot-detection, table-3.4, pose-error)
 
 
 _load_all()

@@ -16,8 +16,8 @@ from knowbot.perception.frames import Intrinsics, RGBDFrame, from_arrays, load_i
 from knowbot.perception.recognition import InstanceGallery, Match, Recognition
 from knowbot.perception.signature import InstanceSignature
 from knowbot.perception.tagging import (OUTCOMES, DotCandidate, DotDetection, Tagger, TagResult, camera_extrinsics,
-                                        default_params)
+                                        default_params, extrinsics_from_support)
 
 __all__ = ["OUTCOMES", "BackgroundModel", "DotCandidate", "DotDetection", "InstanceGallery", "InstanceSignature",
            "Intrinsics", "Match", "RGBDFrame", "Recognition", "TagResult", "Tagger", "camera_extrinsics",
-           "default_params", "from_arrays", "load_intrinsics", "load_pcd", "load_rgbd"]
+           "default_params", "extrinsics_from_support", "from_arrays", "load_intrinsics", "load_pcd", "load_rgbd"]

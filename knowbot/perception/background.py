@@ -17,7 +17,7 @@ class BackgroundModel:
         width, height: frame size.
         params: by name (``max_modes``, ``mode_tolerance``, ``min_mode_fraction``, ``match_tolerance``,
             ``min_frames``, ``max_translation``, ``max_rotation``, ``stable_fraction``, ``max_unstable``,
-            ``max_image_shift``); unknown names are a KnowbotError.
+            ``max_image_shift``, ``neighbourhood``); unknown names are a KnowbotError.
 
     Example::
 
@@ -81,6 +81,11 @@ class BackgroundModel:
     def foreground(self, rgb: np.ndarray) -> np.ndarray:
         """(H, W) uint8 mask, 255 = foreground. Raises KnowbotError when the model is not ready."""
         return self._m.foreground(np.ascontiguousarray(rgb, dtype=np.uint8))
+
+    def foreground_reference(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """(mask, reference): the foreground and, per pixel, the background colour nearest to the frame's among
+        the modes of its neighbourhood (the frame minus it is the light a laser dot added)."""
+        return self._m.foreground(np.ascontiguousarray(rgb, dtype=np.uint8), True)
 
     def background_image(self) -> np.ndarray:
         """(H, W, 3) the strongest background colour of every pixel."""

@@ -27,7 +27,8 @@ class InstanceSignature:
         dot: the laser dot's pixel (row, col), 0-based, sub-pixel.
         z: height of the centre above the floor, metres.
         colour_share: share of the object's pixels that have ``colour``.
-        theta_source: ``"normal"`` (the surface at the dot) or ``"view"`` (a top face: towards the robot).
+        theta_source: ``"normal"`` (the surface at the dot), ``"view"`` (a top face: towards the robot) or
+            ``"axis"`` (a cylinder: from its axis towards the dot).
         shape: ``"box"`` or ``"cylinder"`` (a circular horizontal profile: centre and D from the circle).
         depth_observed: whether D was seen (a side, or the curve of a cylinder) rather than assumed.
     """

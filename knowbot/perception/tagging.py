@@ -42,6 +42,28 @@ def camera_extrinsics(height: float = 1.0, tilt: float = 0.0, forward: float = 0
     return _core.sim.optical_to_robot(float(height), float(tilt), float(forward))
 
 
+def extrinsics_from_support(frame: RGBDFrame, params: dict[str, Any] | None = None) -> np.ndarray | None:
+    """Extrinsics for a camera whose mount is unknown, from the largest plane of the frame taken as the floor
+    (or the table the objects stand on): z up along its normal, the plane at height 0, x along the optical axis
+    projected on it. None when the frame has no plane. For clouds such as mOSD's, taken looking down at a table.
+    """
+    planes, _ = _P.extract_planes(frame.xyz, _check_params(params))
+    if not planes:
+        return None
+    n = np.asarray(planes[0]["normal"], dtype=float)  # towards the sensor: "up" for a support seen from above
+    d = float(planes[0]["d"])                          # the sensor's height above the plane
+    z_axis = n
+    x_axis = np.array([0.0, 0.0, 1.0]) - n * n[2]      # the optical axis, horizontal
+    if np.linalg.norm(x_axis) < 1e-6:
+        x_axis = np.array([1.0, 0.0, 0.0]) - n * n[0]
+    x_axis /= np.linalg.norm(x_axis)
+    y_axis = np.cross(z_axis, x_axis)
+    E = np.eye(4)
+    E[:3, :3] = np.stack([x_axis, y_axis, z_axis])     # rows: robot axes in sensor coordinates
+    E[:3, 3] = [0.0, 0.0, d]
+    return E
+
+
 def default_params() -> dict[str, Any]:
     """Every parameter of the pipeline by name (``dot.*``, ``planes.*``, ``segment.*``, ``measure.*``)."""
     return dict(_P.default_params())
@@ -222,4 +244,4 @@ class Tagger:
                                f"{frame.width}x{frame.height}", field="background")
         if not background.ready:
             raise KnowbotError(background.explain(), field="background")
-        return background.foreground(frame.rgb), background.background_image()
+        return background.foreground_reference(frame.rgb)

@@ -345,7 +345,9 @@ void testDots() {
       CHECK(std::hypot(r.candidates[0].row - d.dot_row, r.candidates[0].col - d.dot_col) < 0.5);
       CHECK(r.candidates[0].has_depth && std::abs(r.candidates[0].range - 2.5) < 0.3);
     }
-    const DotResult rb = detectDots(f, bg.foreground(d.rgb), cam.sensor_to_robot, DotParams{}, bg.backgroundImage());
+    std::vector<uint8_t> ref;
+    const std::vector<uint8_t> fgr = bg.foreground(d.rgb, &ref);
+    const DotResult rb = detectDots(f, fgr, cam.sensor_to_robot, DotParams{}, ref);
     CHECK(rb.outcome == DotOutcome::One && rb.candidates[0].colour == colour &&
           std::hypot(rb.candidates[0].row - d.dot_row, rb.candidates[0].col - d.dot_col) < 0.5);
     // Without the background model (every pixel searched) the dot is still found on this scene.
