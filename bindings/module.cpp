@@ -6,6 +6,8 @@ namespace py = pybind11;
 void bind_gridmap(py::module_& m);
 void bind_petri(py::module_& m);
 void bind_planning(py::module_& m);
+void bind_perception(py::module_& m);
+void bind_sim(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "knowbot's C++ core (private: use the knowbot package)";
@@ -15,4 +17,8 @@ PYBIND11_MODULE(_core, m) {
   bind_petri(petri);
   auto planning = m.def_submodule("planning", "Paths on the occupancy grid with OMPL (cpp/planning)");
   bind_planning(planning);
+  auto perception = m.def_submodule("perception", "Laser-pointer tagging on RGB-D frames (cpp/perception)");
+  bind_perception(perception);
+  auto sim = m.def_submodule("sim", "The simulated RGB-D camera (cpp/sim)");
+  bind_sim(sim);
 }
