@@ -49,6 +49,8 @@ demo: build
 	@echo "demo outputs in $(DEMO_OUT)/ (semantic_map.png is the picture)"
 	@echo; echo "grounding commands in the built-in office world (knowbot ground --world office --batch ...):"
 	$(VENV)/bin/knowbot ground --world office --batch examples/office_commands.txt
+	@echo; echo "the guided tour on the simulated robot (knowbot demo --world office --out out/tour):"
+	$(VENV)/bin/knowbot demo --world office --out out/tour
 
 test: build
 	@$(PY) -c "import hypothesis" 2>/dev/null || $(PY) -m pip install -q hypothesis

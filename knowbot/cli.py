@@ -18,6 +18,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "pnp",
     "language",
     "perception",
+    "sim",
 )
 
 

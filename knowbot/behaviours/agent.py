@@ -51,18 +51,22 @@ class Agent:
         parser: the language parser (default: on the knowledge base's lexicon).
         perceive: ``perceive(purpose) -> InstanceSignature | None``: what the robot sees the user point at.
         user_position: ``() -> (x, y)`` of the user (for "look at me", "come closer").
+        user_label: the user the robot follows: of the people its laser sees, the one it re-identifies as
+            the user (in the simulation, by the person's identity); None follows the closest person.
         max_ticks: a safety bound on one ``hear()`` (simulated steps).
     """
 
     def __init__(self, robot: Any, kb: Any, *, parser: Parser | None = None,
                  perceive: Callable[[str], Any] | None = None, user_position: Callable[[], Any] | None = None,
-                 tick: Callable[[], None] | None = None, max_ticks: int = 20000, trace: Any = None) -> None:
+                 tick: Callable[[], None] | None = None, max_ticks: int = 20000, trace: Any = None,
+                 user_label: str | None = None) -> None:
         self.robot, self.kb = robot, kb
         self.parser = parser or Parser(Lexicon.from_kb(kb))
         self.perceive = perceive or (lambda purpose: None)
         self.user_position = user_position
         self.tick = tick or (lambda: None)
         self.max_ticks = max_ticks
+        self.user_label = user_label  # the person the robot follows (re-identified by appearance)
         self.state = DialogueState()
         self.home = tuple(robot.pose)
         self.said: list[str] = []
@@ -87,7 +91,14 @@ class Agent:
         still (or the safety bound)."""
         for _ in range(self.max_ticks):
             self.state.waiting = False
-            self.executor.step()
+            try:
+                self.executor.step()
+            except KnowbotError as e:  # a behaviour failed on bad input: say so, start listening again
+                self.robot.stop()
+                self.say(f"Something went wrong: {e.problem}")
+                self.executor.reset()
+                self.state = DialogueState(inbox=self.state.inbox)
+                continue
             self.tick()
             if self.state.waiting and not self.state.inbox and (
                     not getattr(self.robot, "moving", False) or getattr(self.robot, "following", None)):
@@ -283,7 +294,7 @@ class Agent:
             def start(self, ctx: Any) -> None:
                 super().start(ctx)
                 agent.state.heard_stop = False
-                agent.robot.follow(None)
+                agent.robot.follow(agent.user_label)
                 self.lost_since: float | None = None
 
             def step(self) -> Status:

@@ -286,6 +286,8 @@ class SimRobot:
         self.following: str | None = None
         self.follow_distance = 1.0
         self.lost_person = False
+        self._last_seen: tuple[float, float] | None = None
+        self._track: tuple[float, float, float, float] | None = None
 
     # ---- primitives ----------------------------------------------------------------------------------
     def say(self, text: str) -> None:
@@ -310,12 +312,15 @@ class SimRobot:
         self._path = []
         self._face = None
         self.following = None
+        self._last_seen = None
+        self._track = None
 
     def follow(self, person: str | None = None, distance: float = 1.0) -> None:
         """Follows the closest person-sized cluster the laser sees (the named person's, when given)."""
         self.following = person or "closest"
         self.follow_distance = distance
         self.lost_person = False
+        self._track = None
 
     @property
     def moving(self) -> bool:
@@ -352,24 +357,55 @@ class SimRobot:
             self.trajectory.append((x, y))
 
     def _follow_step(self) -> None:
+        """One step of person following (§3.5.1): the closest person-sized cluster of the laser scan that is
+        not in the map; when it is lost (a wall between), go to where it was last seen."""
         scan = self.sim.scan()
         people = self.sim.detect_people(scan)
         if self.following != "closest" and self.following in self.sim.people:
             p = self.sim.people[self.following]
-            people = [q for q in people if math.hypot(q[0] - p.x, q[1] - p.y) < 0.5] or people[:0]
+            people = [q for q in people if math.hypot(q[0] - p.x, q[1] - p.y) < 0.5]
+        elif self._track is not None:  # keep tracking the same person: the cluster nearest to where it
+            # should be now (its last position moved by its last velocity), within a person's step
+            tx, ty, vx, vy = self._track
+            ex, ey = tx + vx, ty + vy
+            people = sorted((q for q in people if math.hypot(q[0] - ex, q[1] - ey) < 0.45),
+                            key=lambda q: math.hypot(q[0] - ex, q[1] - ey))
+        if people:
+            px0, py0 = people[0][0], people[0][1]
+            if self._track is not None:
+                vx, vy = 0.5 * (px0 - self._track[0]) + 0.5 * self._track[2], 0.5 * (py0 - self._track[1]) + 0.5 * self._track[3]
+            else:
+                vx = vy = 0.0
+            self._track = (px0, py0, vx, vy)
         if not people:
             self.lost_person = True
-            self._path = []
+            if self._last_seen is not None and not self._path:
+                lx, ly = self._last_seen
+                self._last_seen = None
+                r = self.sim.plan_path(self.pose, (lx, ly), time_limit=0.1)
+                if r.ok:
+                    self._path = list(r.path[1:])
             return
         self.lost_person = False
         px, py, d = people[0]
+        self._last_seen = (px, py)
+        self._replan = getattr(self, "_replan", 0) + 1
         if d > self.follow_distance + 0.3:
+            if self._path and self._replan % 5:  # replan every fifth step (once a second)
+                return
             gx = px - self.follow_distance * (px - self.pose[0]) / d
             gy = py - self.follow_distance * (py - self.pose[1]) / d
-            if self.sim.clearance(gx, gy) > self.sim.robot_radius:
-                r = self.sim.plan_path(self.pose, (gx, gy), time_limit=0.1)
-                if r.ok:
-                    self._path = list(r.path[1:])
+            if self.sim.clearance(gx, gy) <= self.sim.robot_radius:
+                gx, gy = px, py
+                for k in range(1, 8):  # a free spot between the robot and the person
+                    fx = px - k * 0.2 * (px - self.pose[0]) / d
+                    fy = py - k * 0.2 * (py - self.pose[1]) / d
+                    if self.sim.clearance(fx, fy) > self.sim.robot_radius:
+                        gx, gy = fx, fy
+                        break
+            r = self.sim.plan_path(self.pose, (gx, gy), time_limit=0.1)
+            if r.ok:
+                self._path = list(r.path[1:])
         else:
             self._path = []
             self._face = math.atan2(py - self.pose[1], px - self.pose[0])
@@ -379,7 +415,7 @@ def _wrap(a: float) -> float:
     return math.atan2(math.sin(a), math.cos(a))
 
 
-def perceive_pointed(sim: Simulation, *, frames: int = 3, purpose: str = "memorize") -> Any:
+def perceive_pointed(sim: Simulation, *, frames: int = 5, purpose: str = "memorize") -> Any:
     """What the robot sees the user point at: the robot faces the spot, gathers a background model while
     still, then renders the scene with the laser dot and runs the tagging pipeline (knowbot.perception).
     Returns the InstanceSignature, or None (no pointing, no dot, nothing segmented)."""
@@ -402,6 +438,11 @@ def perceive_pointed(sim: Simulation, *, frames: int = 3, purpose: str = "memori
     far = (origin[0] + 3 * (spot[0] - origin[0]), origin[1] + 3 * (spot[1] - origin[1]),
            origin[2] + 3 * (spot[2] - origin[2]))
     shot = sim._scene.render(cam, sim.robot.pose, LaserPointer(origin, far), DepthNoise(seed=seed + frames))
-    r = Tagger().tag(shot.frame, None, robot_pose=sim.robot.pose, background=model)
+    try:
+        r = Tagger().tag(shot.frame, None, robot_pose=sim.robot.pose, background=model)
+    except KnowbotError as e:  # the robot did not see the dot: it says so, the dialogue goes on
+        sim.log("perception", str(e))
+        sim.last_tag = None
+        return None
     sim.last_tag = r
     return r.signature if r.signature is not None else None

@@ -73,7 +73,8 @@ class Tour:
             self.kb.load_world(_empty_world(self.sim.world))
         self.user = SimUser(self.sim, profile or UserProfile("tour user"), seed=seed)
         self.agent = Agent(self.sim.robot, self.kb, perceive=lambda purpose: perceive_pointed(self.sim, purpose=purpose),
-                           user_position=lambda: self.user.position, tick=self.sim.tick)
+                           user_position=lambda: self.user.position, tick=self.sim.tick,
+                           user_label=self.user.label)
         self.result = TourResult(str(getattr(self.sim.world, "path", "")))
 
     def say(self, text: str, note: str = "") -> list[str]:
@@ -100,11 +101,24 @@ class Tour:
             self.say("stop")
 
     def tag(self, label: str, words: str, answer: str | None = None, note: str = "") -> list[str]:
-        """The user says memorize, points at ``label`` and names it; answers a conflict question."""
-        self.say("memorize", note)
-        self.user.point_at(label)
-        r = self.say(f"this is the {words}")
-        self.user.stop_pointing()
+        """The user says memorize, points at ``label`` and names it; answers a conflict question. When
+        the robot does not see the dot, the user steps aside and tries again (twice at most)."""
+        for attempt in range(3):
+            self.say("memorize", note if attempt == 0 else "again, from another place")
+            self.user.point_at(label)
+            r = self.say(f"this is the {words}")
+            self.user.stop_pointing()
+            if not any("laser dot" in x for x in r):
+                break
+            o = self.sim.object(label)
+            side = math.pi / 3 * (1 if attempt == 0 else -1)
+            p = self.sim.standoff_pose(o.x, o.y, o.theta + side, distance=1.2)
+            if p is not None:
+                self.user.walk_to(p[0], p[1])
+                for _ in range(400):
+                    self.sim.tick()
+                    if not self.user.person.path:
+                        break
         if answer is not None and any("keep" in x for x in r):
             r = r + self.say(answer)
         return r

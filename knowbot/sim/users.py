@@ -87,16 +87,24 @@ class SimUser:
         return p is not None and self.walk_to(p[0], p[1])
 
     def point_at(self, label: str) -> PointingAct:
-        """Aims the laser at the middle of the object's front face, with this user's error."""
+        """Aims the laser at the object's front face, where they can see it (not behind a chair: as a
+        person watches where the dot lands), with this user's error."""
         o = self.sim.object(label)
         h = (o.height or 0.8)
         c, s = math.cos(o.theta), math.sin(o.theta)
+        hand = (self.person.x, self.person.y, 1.4)
         e = self.rng.normal(0.0, self.profile.pointing_error, 2)
-        # on the front face: along its width (e[0]) and height (e[1])
-        u = max(-0.4 * o.width, min(0.4 * o.width, e[0]))
-        v = max(0.1 * h, min(0.9 * h, 0.5 * h + e[1]))
-        spot = (o.x + c * o.depth / 2 - s * u, o.y + s * o.depth / 2 + c * u, v)
-        act = PointingAct(label, (self.person.x, self.person.y, 1.4), spot)
+        spot = None
+        for fu, fv in ((0.0, 0.5), (0.0, 0.8), (0.3, 0.5), (-0.3, 0.5), (0.3, 0.85), (-0.3, 0.85), (0.0, 0.95)):
+            u = max(-0.45 * o.width, min(0.45 * o.width, fu * o.width + e[0]))
+            v = max(0.05 * h, min(0.97 * h, fv * h + e[1]))
+            cand = (o.x + c * o.depth / 2 - s * u, o.y + s * o.depth / 2 + c * u, v)
+            if _first_hit(self.sim.world.objects, hand, cand) == label:
+                spot = cand
+                break
+        if spot is None:  # nothing visible from here: aim at the middle anyway
+            spot = (o.x + c * o.depth / 2, o.y + s * o.depth / 2, 0.5 * h)
+        act = PointingAct(label, hand, spot)
         self.sim.pointing = act
         return act
 
@@ -106,3 +114,34 @@ class SimUser:
     def judge(self, robot_pose: Any, intended: str, grounded: str | None) -> bool:
         """Did the robot do what this user meant? (it went to, or picked, the object they meant)."""
         return grounded == intended
+
+
+def _first_hit(objects: Any, origin: tuple, target: tuple) -> str | None:
+    """The object a ray from ``origin`` through ``target`` meets first (oriented boxes W x D x H on the
+    floor), or None."""
+    ox, oy, oz = origin
+    dx, dy, dz = target[0] - ox, target[1] - oy, target[2] - oz
+    best, best_t = None, math.inf
+    for o in objects:
+        c, s = math.cos(o.theta), math.sin(o.theta)
+        # into the box frame: a = along the front normal (depth), b = across (width), z up
+        rx, ry = ox - o.x, oy - o.y
+        pa, pb = c * rx + s * ry, -s * rx + c * ry
+        da, db = c * dx + s * dy, -s * dx + c * dy
+        lo, hi = 0.0, math.inf
+        ok = True
+        for p, d, half_lo, half_hi in ((pa, da, -o.depth / 2, o.depth / 2), (pb, db, -o.width / 2, o.width / 2),
+                                       (oz, dz, 0.0, o.height or 0.8)):
+            if abs(d) < 1e-12:
+                if not half_lo <= p <= half_hi:
+                    ok = False
+                    break
+                continue
+            t1, t2 = (half_lo - p) / d, (half_hi - p) / d
+            lo, hi = max(lo, min(t1, t2)), min(hi, max(t1, t2))
+            if lo > hi:
+                ok = False
+                break
+        if ok and lo < best_t:
+            best, best_t = o.label, lo
+    return best

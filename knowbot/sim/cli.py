@@ -1,0 +1,107 @@
+"""``knowbot demo`` (the scripted tour) and ``knowbot chat`` (the robot driven from the keyboard)."""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from knowbot.errors import KnowbotError
+
+
+def register(sub: Any, parser_class: type) -> None:
+    d = sub.add_parser("demo", help="the scripted guided tour on a simulated robot (transcript and pictures)",
+                       description="Runs the scripted tour: follow me, tagging objects with the laser pointer "
+                                   "(a kept conflict, a replaced one, a specialisation), go-to commands with "
+                                   "a clarification; prints the transcript, writes the pictures.")
+    d.add_argument("--world", default="office", help="office, home or a world file (default office)")
+    d.add_argument("--out", default="out/tour", help="folder for transcript.txt, tour_map.png, knowledge/")
+    d.add_argument("--seed", type=int, default=0)
+    d.add_argument("--json", action="store_true")
+    d.set_defaults(func=_demo)
+    c = sub.add_parser("chat", help="talk to the simulated robot from the keyboard",
+                       description="The robot of the demo, driven by the person at the keyboard: type commands "
+                                   "('follow me', 'go to the kitchen', 'memorize'...). '/point LABEL' points the "
+                                   "laser at a world object, '/walk LABEL' walks there (the robot follows when "
+                                   "told), '/where' prints the poses, '/quit' ends. The world knowledge is saved "
+                                   "on exit and loaded on the next start.")
+    c.add_argument("--world", default="office", help="office, home or a world file (default office)")
+    c.add_argument("--kb", default="out/chat_knowledge", help="where the world knowledge is kept")
+    c.add_argument("--seed", type=int, default=0)
+    c.set_defaults(func=_chat)
+
+
+def _world(name: str) -> Any:
+    from knowbot.sim import WORLDS, world_path
+
+    return world_path(name) if name in WORLDS and not Path(name).exists() else name
+
+
+def _demo(args: argparse.Namespace) -> int:
+    from knowbot.cli import emit
+    from knowbot.progress import Progress
+    from knowbot.sim.tour import run_tour
+
+    prog = Progress("demo tour", delay=1.0)
+    r = run_tour(_world(args.world), seed=args.seed, out=args.out, progress=prog.step)
+    doc = {"world": r.world, "commands": r.commands, "wall_seconds": round(r.wall_seconds, 2),
+           "sim_seconds": round(r.sim_seconds, 1), "learned": r.learned, "outputs": r.outputs,
+           "turns": [{"user": t.user, "robot": t.robot, "time": t.sim_time, "note": t.note} for t in r.turns]}
+    text = (r.transcript() + f"\n\n{r.commands} commands in {r.wall_seconds:.1f} s of wall time "
+            f"({r.sim_seconds:.0f} s simulated); learned {len(r.learned)} objects:\n"
+            + "\n".join(f"  {x['label']:22s} {x['concept']:18s} ({x['true_object']}, {x['error_m']:.2f} m off)"
+                        for x in r.learned)
+            + "\noutputs: " + ", ".join(r.outputs.values()))
+    emit(doc, args.json, text)
+    return 0
+
+
+def _chat(args: argparse.Namespace) -> int:
+    from knowbot.sim.tour import Tour
+
+    tour = Tour(_world(args.world), seed=args.seed, kb_dir=args.kb)
+    known = len([i for i in tour.kb.instances() if tour.kb.concept(i["concept"])["top"] == "Object"
+                 and not tour.kb.is_a(i["concept"], "Person")])
+    print(f"knowbot chat: {args.world}; the robot knows {known} objects. Type a command, /help, or /quit.")
+    try:
+        for line in sys.stdin:
+            text = line.strip()
+            if text in ("/quit", "/exit"):
+                break
+            if text == "/help":
+                print("commands: follow me, stop, memorize (then /point LABEL and 'this is the ...'), "
+                      "go to the ..., forget the ..., go home; /walk LABEL, /point LABEL, /where, /quit")
+                continue
+            if text.startswith("/point "):
+                try:
+                    tour.user.point_at(text.split(None, 1)[1])
+                    print("(you point the laser at it)")
+                except KnowbotError as e:
+                    print(f"({e})")
+                continue
+            if text.startswith("/walk "):
+                try:
+                    if tour.user.stand_near(text.split(None, 1)[1]):
+                        for _ in range(3000):
+                            tour.sim.tick()
+                            tour.agent.run_until_waiting()
+                            if not tour.user.person.path:
+                                break
+                    print(f"(you are at {tour.user.position[0]:.1f}, {tour.user.position[1]:.1f})")
+                except KnowbotError as e:
+                    print(f"({e})")
+                continue
+            if text == "/where":
+                x, y, th = tour.sim.robot.pose
+                print(f"(robot at {x:.1f}, {y:.1f}; you at {tour.user.position[0]:.1f}, {tour.user.position[1]:.1f})")
+                continue
+            for r in tour.agent.hear(text):
+                print(f"ROBOT: {r}")
+            tour.user.stop_pointing() if not tour.agent.state.waiting else None
+            sys.stdout.flush()
+    finally:
+        tour.kb.save(args.kb)
+        print(f"(the world knowledge is saved in {args.kb})")
+        tour.kb.close()
+    return 0
