@@ -73,8 +73,10 @@ class Agent:
         plans = all_plans()
         self.plans = plans
         library = PlanLibrary(plans=[p for n, p in plans.items() if n != "Main"])
+        sim = getattr(robot, "sim", None)
+        clock = (lambda: sim.time) if sim is not None else None  # simulated time when there is a simulation
         self.executor = Executor(plans["Main"], library=library, registry=self._registry(), conditions=self,
-                                 unknown="false", trace=trace, fast=False)
+                                 unknown="false", trace=trace, fast=False, clock=clock)
 
     # ---- the dialogue -------------------------------------------------------------------------------
     def hear(self, text: str) -> list[str]:
@@ -125,7 +127,9 @@ class Agent:
         if atom in ("KB_OK", "KB_NONE", "KB_MULTI"):
             if s.memorize is not None and atom == "KB_OK" and g is None:
                 return s.memorize.status != "conflict"
-            return g is not None and g.status == atom[3:]
+            if g is None:  # nothing could be grounded (no known name): the knowledge base knows none
+                return atom == "KB_NONE"
+            return g.status == atom[3:]
         if atom == "KB_Conflict":
             return s.memorize is not None and s.memorize.status == "conflict"
         if atom == "UserRequest":
@@ -157,6 +161,15 @@ class Agent:
             if e is not None:
                 return e.text
         return None
+
+    def _names_a_concept(self, words: str) -> bool:
+        for d in DETS:
+            if words.startswith(d):
+                words = words[len(d):]
+        try:
+            return bool(self.kb.lookup(words)) or bool(self.kb.instance(words))
+        except KnowbotError:
+            return False
 
     def _ground(self, text: str, among: list[str] | None = None) -> Any:
         try:
@@ -231,7 +244,7 @@ class Agent:
                 elif self.purpose == "label":
                     f = next((f for f in frames if f.name in ("Being_in_category", "Memorize", "Specification")), None)
                     words = agent._description(f) if f else None
-                    s.label_words = words
+                    s.label_words = words if words and agent._names_a_concept(words) else None
                 return Status.FINISHED
 
         class GoTo(Action):
@@ -284,6 +297,9 @@ class Agent:
                 s.signature = agent.perceive(self.purpose)
                 if s.signature is not None:
                     agent.say("*beep*")
+                    # "here", "there it is": words that came with the pointing, not a command
+                    if self.purpose != "memorize" and s.inbox and not agent.parser.parse(s.inbox[0]):
+                        s.inbox.pop(0)
                     return Status.FINISHED
                 if s.inbox or now - self.t0 > self.timeout:
                     return Status.FINISHED

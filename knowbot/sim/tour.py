@@ -145,6 +145,20 @@ def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = N
             tour.tag(label, words, answer, note)
         elif kind == "say":
             tour.say(step[1], step[2] if len(step) > 2 else "")
+        elif kind == "clarify":  # a concept the robot has learned at least twice: it must ask which one
+            learned: dict[str, list[dict]] = {}
+            for inst in kb.instances("Object"):
+                if not kb.is_a(inst["concept"], "Person"):
+                    learned.setdefault(inst["concept"], []).append(inst)
+            rep = next((c for c, xs in sorted(learned.items(), key=lambda kv: -len(kv[1])) if len(xs) >= 2), None)
+            if rep is not None:
+                w = OWN(rep)
+                tour.say(f"go to the {w}", "several known: the robot asks")
+                tour.say("any", "the closest one")
+                tour.say(f"go to the {w}", "again")
+                room = next((i["area"] for i in learned[rep] if i["area"]), None)
+                tour.say(f"the one in the {room.replace('_', ' ')}" if room else "any",
+                         "a clarification with a spatial relation")
         elif kind == "identify":
             tour.walk(step[1])
             tour.user.point_at(step[1])
@@ -232,13 +246,7 @@ def _choose(tour: Tour) -> list[tuple]:
     rooms = [r.label for r in sim.world.rooms][:3]
     for r in rooms:
         steps.append(("say", f"go to the {r.replace('_', ' ')}", "a room"))
-    rep = next((c for c, labels in order if len([x for x in labels if x in used]) >= 2), None)
-    if rep is not None:
-        w = OWN(rep)
-        steps.append(("say", f"go to the {w}", "several known: the robot asks"))
-        steps.append(("say", "any", "the closest one"))
-        steps.append(("say", f"go to the {w}", "again"))
-        steps.append(("say", f"the one in the {_room_of(sim, rep, used)}", "a clarification with a spatial relation"))
+    steps.append(("clarify",))
     steps.append(("say", "go to the sofa" if "Sofa" not in by_concept else "go to the fire extinguisher",
                   "an object it does not know"))
     steps.append(("say", "turn left"))
