@@ -426,6 +426,19 @@ def perceive_pointed(sim: Simulation, *, frames: int = 5, purpose: str = "memori
     if act is None:
         return None
     x, y, _ = sim.robot.pose
+    d = math.hypot(act.spot[0] - x, act.spot[1] - y)
+    if d < 1.7 or d > 2.6:  # the robot moves to see the spot whole (1.7-2.6 m away, camera tilted down)
+        for k in range(12):
+            a = math.atan2(y - act.spot[1], x - act.spot[0]) + (k + 1) // 2 * (1 if k % 2 else -1) * math.pi / 12
+            vx, vy = act.spot[0] + 2.1 * math.cos(a), act.spot[1] + 2.1 * math.sin(a)
+            if sim.clearance(vx, vy) > sim.robot_radius + 0.05:
+                r = sim.plan_path((x, y), (vx, vy), time_limit=0.2)
+                if r.ok:
+                    sim.time += r.length / sim.robot.speed
+                    sim.robot.odometry += r.length
+                    sim.robot.trajectory += r.path[1:]
+                    x, y = vx, vy
+                    break
     theta = math.atan2(act.spot[1] - y, act.spot[0] - x)
     sim.robot.pose = (x, y, theta)  # the robot turns to the user's pointing
     if not hasattr(sim, "_scene"):

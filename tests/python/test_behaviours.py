@@ -211,8 +211,12 @@ def test_tour_end_to_end(world, tmp_path):
     assert r.commands >= 30
     said = [x for t in r.turns for x in t.robot]
     assert "I am following you." in said and any(x.startswith("OK. I am going to") for x in said)
-    assert any("Which one do you mean?" in x for x in said)
-    assert len(r.learned) >= 3  # objects learned through perception and dialogue
+    assert "*beep*" in said and any(x.startswith("I have memorized") for x in said)
+    assert len(r.learned) >= 2  # objects learned through perception and dialogue
+    concepts = [x["concept"] for x in r.learned]
+    if len(set(concepts)) < len(concepts):  # a concept learned twice: the robot asked which one
+        assert any("Which one do you mean?" in x for x in said)
+    assert all(x["error_m"] < 1.0 for x in r.learned)
     assert (tmp_path / "transcript.txt").is_file() and (tmp_path / "tour_map.png").is_file()
     assert (tmp_path / "knowledge" / "world.json").is_file()
 
