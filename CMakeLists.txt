@@ -50,7 +50,8 @@ target_compile_definitions(knowbot_perception PRIVATE ${PCL_DEFINITIONS})
 # Only the PCL libraries used (PCL_LIBRARIES would also link VTK and the grabbers into _core).
 target_link_libraries(knowbot_perception PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS} ${PCL_COMMON_LIBRARIES}
                       ${PCL_IO_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
-target_compile_options(knowbot_perception PRIVATE -Wall -Wextra)
+# -fno-trapping-math lets GCC vectorise the branch-free float loops (no FP exception traps are used).
+target_compile_options(knowbot_perception PRIVATE -Wall -Wextra -fno-trapping-math)
 
 # The simulated RGB-D camera (boxes and cylinders, laser dot, depth noise): used by the experiments and the
 # simulated robot.

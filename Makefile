@@ -54,6 +54,7 @@ test: build
 
 bench: build
 	$$(command -v taskset >/dev/null && echo taskset -c 0) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
+	$$(command -v taskset >/dev/null && echo taskset -c 0) $(PY) bench/bench_perception.py --out bench/results/perception.json
 
 clean:
 	rm -rf build out $(VENV)

@@ -21,6 +21,26 @@ const char* outcomeName(DotOutcome o) {
 
 namespace {
 
+/** OpenCV's 8-bit HSV of one RGB pixel: H 0..180, S and V 0..255 (computed only where needed). */
+inline void hsvOf(const uint8_t* rgb, uint8_t& h, uint8_t& s, uint8_t& v) {
+  const int r = rgb[0], g = rgb[1], b = rgb[2];
+  const int mx = std::max({r, g, b}), mn = std::min({r, g, b}), d = mx - mn;
+  v = static_cast<uint8_t>(mx);
+  s = mx ? static_cast<uint8_t>((255 * d + mx / 2) / mx) : 0;
+  if (d == 0) {
+    h = 0;
+    return;
+  }
+  double hh;
+  if (mx == r) hh = 60.0 * (g - b) / d;
+  else if (mx == g) hh = 120.0 + 60.0 * (b - r) / d;
+  else hh = 240.0 + 60.0 * (r - g) / d;
+  if (hh < 0) hh += 360;
+  h = static_cast<uint8_t>(std::min(180L, std::lround(hh / 2)));
+}
+
+inline uint8_t valueOf(const uint8_t* rgb) { return std::max({rgb[0], rgb[1], rgb[2]}); }
+
 inline bool inRed(double hue, const DotParams& p) { return hue >= p.red_hue_low || hue <= p.red_hue_high; }
 inline bool inGreen(double hue, const DotParams& p) { return hue >= p.green_hue_low && hue <= p.green_hue_high; }
 
@@ -39,10 +59,7 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
   const bool diff = !bg.empty();
   const int gain_min = static_cast<int>(std::lround(255 * p.halo_gain));
 
-  // HSV of the frame (OpenCV: H 0..180, S and V 0..255).
-  cv::Mat rgb(H, W, CV_8UC3, const_cast<uint8_t*>(f.rgb.data()));
-  cv::Mat hsv;
-  cv::cvtColor(rgb, hsv, cv::COLOR_RGB2HSV);
+  // HSV (OpenCV's convention: H 0..180, S and V 0..255), computed on the searched pixels only.
   const uint8_t core_v = static_cast<uint8_t>(std::lround(255 * p.core_value));
   const uint8_t core_s = static_cast<uint8_t>(std::lround(255 * p.core_saturation));
   const uint8_t core_tint = static_cast<uint8_t>(std::lround(255 * p.core_tint));
@@ -57,11 +74,11 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
   // Candidate pixels: 1 = core, 2 = red halo, 3 = green halo.
   cv::Mat cls(H, W, CV_8U, cv::Scalar(0));
   for (int r = 0; r < H; ++r) {
-    const uint8_t* px = hsv.ptr<uint8_t>(r);
     uint8_t* out = cls.ptr<uint8_t>(r);
-    for (int c = 0; c < W; ++c, px += 3) {
+    for (int c = 0; c < W; ++c) {
       if (!fg.empty() && !fg[r * W + c]) continue;
-      const uint8_t h = px[0], s = px[1], v = px[2];
+      uint8_t h, s, v;
+      hsvOf(&f.rgb[3 * (r * W + c)], h, s, v);
       if (diff) {  // the light added to the background: its colour is the laser's
         const int k = 3 * (r * W + c);
         const int dr = f.rgb[k] - bg[k], dg = f.rgb[k + 1] - bg[k + 1], db = f.rgb[k + 2] - bg[k + 2];
@@ -85,19 +102,20 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
   for (int r = 0; r < H; ++r) {
     const int* lab = labels.ptr<int>(r);
     const uint8_t* k = cls.ptr<uint8_t>(r);
-    const uint8_t* px = hsv.ptr<uint8_t>(r);
     for (int c = 0; c < W; ++c) {
       const int l = lab[c];
       if (!l) continue;
+      uint8_t ph, ps, pv;
+      hsvOf(&f.rgb[3 * (r * W + c)], ph, ps, pv);
       if (k[c] == 1) ++ncore[l];
       else if (k[c] == 2) ++nred[l];
       else ++ngreen[l];
       // Tinted core pixels count for their band too (a saturated core still has the laser's hue).
-      if (!diff && k[c] == 1 && px[3 * c + 1] >= core_tint) {
-        if (band[px[3 * c]] == 1) ++nred[l];
-        else if (band[px[3 * c]] == 2) ++ngreen[l];
+      if (!diff && k[c] == 1 && ps >= core_tint) {
+        if (band[ph] == 1) ++nred[l];
+        else if (band[ph] == 2) ++ngreen[l];
       }
-      vmax[l] = std::max<int>(vmax[l], px[3 * c + 2]);
+      vmax[l] = std::max<int>(vmax[l], pv);
       if (diff) {
         const int q = 3 * (r * W + c);
         gmax[l] = std::max({gmax[l], f.rgb[q] - bg[q], f.rgb[q + 1] - bg[q + 1], f.rgb[q + 2] - bg[q + 2]});
@@ -126,11 +144,10 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
     int ring_n = 0;
     for (int r = ry0; r <= ry1; ++r) {
       const int* lab = labels.ptr<int>(r);
-      const uint8_t* px = hsv.ptr<uint8_t>(r);
       for (int c = rx0; c <= rx1; ++c) {
         const bool inside = r >= y0 && r < y0 + bh && c >= x0 && c < x0 + bw;
         if (inside || lab[c] == l) continue;
-        ring_sum += px[3 * c + 2];
+        ring_sum += valueOf(&f.rgb[3 * (r * W + c)]);
         ++ring_n;
       }
     }
@@ -140,14 +157,13 @@ DotResult detectDots(const Frame& f, const std::vector<uint8_t>& fg, const Eigen
     // Sub-pixel centre: centroid weighted by the value above the ring, over the component and a 1-px border.
     double sw = 0, sr = 0, sc = 0;
     for (int r = std::max(0, y0 - 1); r <= std::min(H - 1, y0 + bh); ++r) {
-      const uint8_t* px = hsv.ptr<uint8_t>(r);
       for (int c = std::max(0, x0 - 1); c <= std::min(W - 1, x0 + bw); ++c) {
         double w;
         if (diff) {
           const int q = 3 * (r * W + c);
           w = std::max({0, f.rgb[q] - bg[q], f.rgb[q + 1] - bg[q + 1], f.rgb[q + 2] - bg[q + 2]});
         } else {
-          w = std::max(0.0, px[3 * c + 2] - ring_v);
+          w = std::max(0.0, valueOf(&f.rgb[3 * (r * W + c)]) - ring_v);
         }
         sw += w;
         sr += w * r;

@@ -15,7 +15,7 @@ struct PlaneParams {
   double distance = 0.015;          ///< metres from the plane for an inlier
   double min_fraction = 0.08;       ///< a plane holds at least this share of the valid sampled points, (0, 1]
   int iterations = 200;             ///< RANSAC iterations per plane
-  int stride = 6;                   ///< subsample every stride-th pixel in rows and columns, 1..16
+  int stride = 8;                   ///< subsample every stride-th pixel in rows and columns, 1..16
   double normal_agreement = 0.6;    ///< a plane is real when this share of its sampled inliers have a local
   double normal_angle = 25;         ///<   normal within normal_angle degrees of the plane's (not a slice
                                     ///<   through several objects)

@@ -8,6 +8,7 @@
 #include <deque>
 
 #include <Eigen/Eigenvalues>
+#include <opencv2/imgproc.hpp>
 
 namespace knowbot {
 namespace perception {
@@ -137,7 +138,7 @@ Plane fitTangentPlane(const Frame& f, Surface& surf, int seed, const SegmentPara
   const float cos_face = static_cast<float>(std::cos(p.same_face_angle * 3.14159265358979323846 / 180.0));
   std::vector<int> mark(size_t(W) * H, -1);
   const int dr[4] = {-1, 1, 0, 0}, dc[4] = {0, 0, -1, 1};
-  for (int it = 0; it < 3; ++it) {
+  for (int it = 0; it < 2; ++it) {
     std::vector<int> face{seed};
     mark[seed] = it;
     for (size_t h = 0; h < face.size() && face.size() < size_t(p.tangent_max_pixels); ++h) {
@@ -171,7 +172,7 @@ double depthNoise(const Frame& f) {
   const int W = f.width, H = f.height;
   std::vector<float> e;
   e.reserve(size_t(W) * H / 2);
-  for (int r = 0; r < H; r += 2)
+  for (int r = 0; r < H; r += 4)
     for (int c = 1; c + 1 < W; ++c) {
       const int k = r * W + c;
       if (!f.valid(k - 1) || !f.valid(k) || !f.valid(k + 1)) continue;
@@ -188,51 +189,99 @@ double depthNoise(const Frame& f) {
   return sum / keep * std::sqrt(3.14159265358979323846 / 2) / std::sqrt(6.0);
 }
 
+namespace {
+
+constexpr float kMissing = 1e30f;  // missing depth in the smoothing buffers: never within a jump of anything
+
+/** One pass along the rows of an H x W image: each pixel's mean over the neighbours reached walking left and
+ *  right, up to rad pixels, stopping at the first gap or jump (|step| > tol). Row buffers stay in the cache and
+ *  the inner loop is branch-free. */
+void walkRows(const cv::Mat& in, const cv::Mat& rad, const cv::Mat& tol, int reach, cv::Mat& out) {
+  const int H = in.rows, W = in.cols;
+  out.create(H, W, CV_32F);
+  std::vector<float> buf(W + 2 * reach, kMissing), sum(W), cnt(W), prev(W), alive(W);
+  for (int r = 0; r < H; ++r) {
+    const float* z = in.ptr<float>(r);
+    const float* rq = rad.ptr<float>(r);
+    const float* tq = tol.ptr<float>(r);
+    std::copy(z, z + W, buf.begin() + reach);
+    for (int c = 0; c < W; ++c) {
+      sum[c] = z[c] < kMissing ? z[c] : 0.f;
+      cnt[c] = 1.f;
+    }
+    for (int dir = -1; dir <= 1; dir += 2) {
+      for (int c = 0; c < W; ++c) {
+        prev[c] = z[c];
+        alive[c] = z[c] < kMissing ? 1.f : 0.f;
+      }
+      for (int d = 1; d <= reach; ++d) {
+        const float fd = static_cast<float>(d);
+        const float* __restrict zin = buf.data() + reach + dir * d;
+        float* __restrict sq = sum.data();
+        float* __restrict cq = cnt.data();
+        float* __restrict pq = prev.data();
+        float* __restrict aq = alive.data();
+        for (int c = 0; c < W; ++c) {
+          const float zq = zin[c];
+          const float ok = aq[c] * static_cast<float>(fd <= rq[c]) * static_cast<float>(std::fabs(zq - pq[c]) <= tq[c]);
+          sq[c] += ok * zq;
+          cq[c] += ok;
+          pq[c] += ok * (zq - pq[c]);
+          aq[c] = ok;
+        }
+      }
+    }
+    float* o = out.ptr<float>(r);
+    for (int c = 0; c < W; ++c) o[c] = z[c] < kMissing ? sum[c] / cnt[c] : kMissing;
+  }
+}
+
+}  // namespace
+
 Frame smoothDepth(const Frame& f, int max_radius, double target, double jump_abs, double jump_rel, double* k_out) {
   Frame out = f;
   const double kappa = max_radius > 0 && target > 0 ? depthNoise(f) : 0.0;
   if (k_out) *k_out = kappa;
   if (kappa <= 0) return out;
-  const int W = f.width, H = f.height;
-  std::vector<float> z(f.size()), tmp(f.size());
-  for (int k = 0; k < f.size(); ++k) z[k] = f.valid(k) ? f.xyz[3 * k + 2] : kNaN;
-  bool any = false;
-  auto pass = [&](const std::vector<float>& in, std::vector<float>& res, bool rows) {
-    for (int k = 0; k < W * H; ++k) {
-      const float zc = in[k];
-      res[k] = zc;
-      if (!std::isfinite(zc)) continue;
-      const int radius = std::min(max_radius, static_cast<int>(kappa * zc * zc / target));
-      if (radius <= 0) continue;
-      any = true;
-      const int r = k / W, c = k % W;
-      const float tol = static_cast<float>(jump_abs + jump_rel * zc * zc);
-      double sum = zc;
-      int n = 1;
-      for (int dir = -1; dir <= 1; dir += 2) {  // outwards from the centre, up to the first gap or jump
-        float prev = zc;
-        for (int d = 1; d <= radius; ++d) {
-          const int rr = rows ? r : r + dir * d, cc = rows ? c + dir * d : c;
-          if (rr < 0 || rr >= H || cc < 0 || cc >= W) break;
-          const float zq = in[rr * W + cc];
-          if (!std::isfinite(zq) || std::abs(zq - prev) > tol) break;
-          sum += zq;
-          ++n;
-          prev = zq;
-        }
-      }
-      res[k] = static_cast<float>(sum / n);
+  const int W = f.width, H = f.height, N = W * H, R = std::min(max_radius, 8);
+  cv::Mat z(H, W, CV_32F), rad(H, W, CV_32F), tol(H, W, CV_32F);
+  // A (2r + 1)^2 mean divides white noise by 2r + 1: radius r from depth zr[r - 1] on, where
+  // k z^2 / target > 2r - 1 (so that 2r + 1 >= the noise over the target).
+  std::vector<float> zr(R);
+  for (int r = 1; r <= R; ++r) zr[r - 1] = static_cast<float>(std::sqrt((2 * r - 1) * target / kappa));
+  int reach = 0;
+  for (int k = 0; k < N; ++k) {
+    float* zp = z.ptr<float>() + k;
+    if (!f.valid(k)) {
+      *zp = kMissing;
+      rad.ptr<float>()[k] = 0.f;
+      tol.ptr<float>()[k] = 0.f;
+      continue;
     }
-  };
-  pass(z, tmp, true);
-  if (!any) return out;
-  pass(tmp, z, false);
-  for (int k = 0; k < W * H; ++k) {
+    const float zk = f.xyz[3 * k + 2];
+    *zp = zk;
+    int r = 0;
+    while (r < R && zk > zr[r]) ++r;
+    rad.ptr<float>()[k] = static_cast<float>(r);
+    tol.ptr<float>()[k] = static_cast<float>(jump_abs + jump_rel * zk * zk);
+    reach = std::max(reach, r);
+  }
+  if (reach == 0) return out;
+  // Rows, then columns (as rows of the transposed images).
+  cv::Mat h, zt, radt, tolt, vt, v;
+  walkRows(z, rad, tol, reach, h);
+  cv::transpose(h, zt);
+  cv::transpose(rad, radt);
+  cv::transpose(tol, tolt);
+  walkRows(zt, radt, tolt, reach, vt);
+  cv::transpose(vt, v);
+  const float* zs = v.ptr<float>();
+  for (int k = 0; k < N; ++k) {
     if (!f.valid(k)) continue;
-    const float s = z[k] / f.xyz[3 * k + 2];
+    const float s = zs[k] / f.xyz[3 * k + 2];
     out.xyz[3 * k] *= s;
     out.xyz[3 * k + 1] *= s;
-    out.xyz[3 * k + 2] = z[k];
+    out.xyz[3 * k + 2] *= s;
   }
   return out;
 }

@@ -17,8 +17,8 @@ namespace perception {
 struct SegmentParams {
   PlaneParams planes;              ///< plane extraction
   int smooth_max_radius = 4;       ///< pixels: depth is averaged along rows then columns over continuous
-  double smooth_target = 0.002;    ///<   neighbours, over radius = noise(z) / smooth_target pixels (at most
-                                   ///<   smooth_max_radius), noise(z) = k z^2 estimated on the frame; 0 = off
+  double smooth_target = 0.002;    ///<   neighbours, over the radius r that brings the noise k z^2 (estimated on
+                                   ///<   the frame) down to smooth_target: 2r + 1 >= k z^2 / target; 0 = off
   int seed_radius = 3;             ///< pixels searched around the dot for a valid depth
   double jump_abs = 0.01;          ///< depth discontinuity: neighbours farther apart than
   double jump_rel = 0.015;         ///<   jump_abs + jump_rel * z^2 metres are not connected
@@ -28,7 +28,7 @@ struct SegmentParams {
   double plane_normal_angle = 30;  ///< degrees: a pixel near a discarded plane whose normal is farther from the
                                    ///<   plane's is not on it (the foot of an object standing on the plane)
   int tangent_window = 6;          ///< pixels around the dot for the first fit of its tangent plane
-  int tangent_max_pixels = 60000;  ///< pixels of the face used to refine it, at most
+  int tangent_max_pixels = 20000;  ///< pixels of the face used to refine it, at most
   double same_face_angle = 20;     ///< degrees: a surface behind the tangent plane facing the same way within
                                    ///<   this angle is not the pointed (convex) object
   double behind_margin = 0.03;     ///< metres behind the tangent plane before that rule applies
@@ -75,7 +75,7 @@ double depthNoise(const Frame& frame);
 
 /** \brief The frame with its depth averaged over +-r(z) pixels along rows, then columns, up to the first missing
  *  depth or jump of more than jump_abs + jump_rel z^2 (depth edges stay sharp), r(z) = min(max_radius,
- *  floor(k z^2 / target)) with k = depthNoise(frame); points stay on their rays. Returns the k used. */
+ *  ceil((k z^2 / target - 1) / 2)) with k = depthNoise(frame); points stay on their rays. Returns the k used. */
 Frame smoothDepth(const Frame& frame, int max_radius, double target, double jump_abs, double jump_rel, double* k = nullptr);
 
 /** \brief Per-pixel normals (3 x w x h, sensor frame, towards the sensor; NaN where undefined). */

@@ -217,10 +217,11 @@ def _dot_frames(data: Path) -> list[tuple[str, RGBDFrame, np.ndarray]]:
     return frames
 
 
-def dot_detection_rows(data: Path, trials: int = 40, clean: int = 20, seed: int = 7) -> list[dict[str, Any]]:
+def dot_detection_rows(data: Path, trials: int = 40, clean: int = 20, seed: int = 7,
+                       frames_limit: int | None = None) -> list[dict[str, Any]]:
     """Per frame: dots composited at random spots, detected on the foreground of a background model built from
     noisy, slightly shifted copies; dot-free copies for false alarms."""
-    frames = _dot_frames(data)
+    frames = _dot_frames(data)[:frames_limit]
     rng = np.random.default_rng(seed)
     extr = camera_extrinsics(1.0, 0.0)
     tagger = Tagger(extrinsics=extr)
