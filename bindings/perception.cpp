@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "numpy_util.hpp"
 #include "perception/background.hpp"
 #include "perception/frame.hpp"
 #include "perception/recognition.hpp"
@@ -16,11 +17,10 @@
 
 namespace py = pybind11;
 using namespace knowbot::perception;
+using knowbot_bindings::CArray;
+using knowbot_bindings::image;
 
 namespace {
-
-template <typename T>
-using CArray = py::array_t<T, py::array::c_style | py::array::forcecast>;
 
 /** Runs core code; anything but a PerceptionError or a Python error becomes a PerceptionError. */
 template <class F>
@@ -73,15 +73,6 @@ std::vector<uint8_t> backgroundFrom(const py::object& o, int h, int w) {
   if (!a) throw py::value_error("background: expected a uint8 array");
   checkImage(a, 3, "background", h, w);
   return std::vector<uint8_t>(a.data(), a.data() + a.size());
-}
-
-template <typename T>
-py::array_t<T> image(const std::vector<T>& v, int h, int w, int ch = 1) {
-  std::vector<py::ssize_t> shape = {h, w};
-  if (ch > 1) shape.push_back(ch);
-  py::array_t<T> a(shape);
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
 }
 
 Eigen::Isometry3d isometryFrom(const py::object& o) {
@@ -177,55 +168,46 @@ ParamTable tagTable(TagParams& p) {
   return t;
 }
 
-TagParams tagParamsFrom(const py::dict& d) {
-  TagParams p;
-  ParamTable t = tagTable(p);
+/** Sets the parameters named in a dict; unknown names and wrong types are a PerceptionError listing the known. */
+void applyByName(ParamTable& t, const py::dict& d, const std::string& what) {
   for (auto item : d) {
     const std::string key = item.first.cast<std::string>();
     auto it = t.entries.find(key);
     if (it == t.entries.end()) {
       std::string names;
       for (const auto& kv : t.entries) names += (names.empty() ? "" : ", ") + kv.first;
-      throw PerceptionError("unknown parameter '" + key + "'; known: " + names, "", "params");
+      throw PerceptionError("unknown " + what + " '" + key + "'; known: " + names, "", "params");
     }
     try {
       it->second.first(item.second);
     } catch (const py::cast_error&) {
-      throw PerceptionError("parameter '" + key + "' has the wrong type", "", "params");
+      throw PerceptionError(what + " '" + key + "' has the wrong type", "", "params");
     }
   }
+}
+
+TagParams tagParamsFrom(const py::dict& d) {
+  TagParams p;
+  ParamTable t = tagTable(p);
+  applyByName(t, d, "parameter");
   return p;
 }
 
 BackgroundParams backgroundParamsFrom(const py::dict& d) {
   BackgroundParams p;
-  std::map<std::string, Setter> set = {
-      {"max_modes", [&](const py::handle& v) { p.max_modes = v.cast<int>(); }},
-      {"mode_tolerance", [&](const py::handle& v) { p.mode_tolerance = v.cast<int>(); }},
-      {"min_mode_fraction", [&](const py::handle& v) { p.min_mode_fraction = v.cast<double>(); }},
-      {"match_tolerance", [&](const py::handle& v) { p.match_tolerance = v.cast<int>(); }},
-      {"min_frames", [&](const py::handle& v) { p.min_frames = v.cast<int>(); }},
-      {"max_translation", [&](const py::handle& v) { p.max_translation = v.cast<double>(); }},
-      {"max_rotation", [&](const py::handle& v) { p.max_rotation = v.cast<double>(); }},
-      {"stable_fraction", [&](const py::handle& v) { p.stable_fraction = v.cast<double>(); }},
-      {"max_unstable", [&](const py::handle& v) { p.max_unstable = v.cast<double>(); }},
-      {"max_image_shift", [&](const py::handle& v) { p.max_image_shift = v.cast<double>(); }},
-      {"neighbourhood", [&](const py::handle& v) { p.neighbourhood = v.cast<int>(); }},
-  };
-  for (auto item : d) {
-    const std::string key = item.first.cast<std::string>();
-    auto it = set.find(key);
-    if (it == set.end()) {
-      std::string names;
-      for (const auto& kv : set) names += (names.empty() ? "" : ", ") + kv.first;
-      throw PerceptionError("unknown background parameter '" + key + "'; known: " + names, "", "params");
-    }
-    try {
-      it->second(item.second);
-    } catch (const py::cast_error&) {
-      throw PerceptionError("background parameter '" + key + "' has the wrong type", "", "params");
-    }
-  }
+  ParamTable t;
+  t.add("max_modes", p.max_modes);
+  t.add("mode_tolerance", p.mode_tolerance);
+  t.add("min_mode_fraction", p.min_mode_fraction);
+  t.add("match_tolerance", p.match_tolerance);
+  t.add("neighbourhood", p.neighbourhood);
+  t.add("min_frames", p.min_frames);
+  t.add("max_translation", p.max_translation);
+  t.add("max_rotation", p.max_rotation);
+  t.add("stable_fraction", p.stable_fraction);
+  t.add("max_unstable", p.max_unstable);
+  t.add("max_image_shift", p.max_image_shift);
+  applyByName(t, d, "background parameter");
   return p;
 }
 

@@ -5,16 +5,17 @@
 
 #include <string>
 
+#include "numpy_util.hpp"
 #include "sim/camera.hpp"
 
 namespace py = pybind11;
 using namespace knowbot::sim;
 using knowbot::perception::PerceptionError;
 
-namespace {
+using knowbot_bindings::CArray;
+using knowbot_bindings::image;
 
-template <typename T>
-using CArray = py::array_t<T, py::array::c_style | py::array::forcecast>;
+namespace {
 
 template <typename T>
 T get(const py::dict& d, const char* key, T dflt) {
@@ -127,15 +128,6 @@ NoiseModel noiseFrom(const py::object& o) {
   n.rgb_sigma = get<double>(d, "rgb_sigma", n.rgb_sigma);
   n.seed = get<unsigned>(d, "seed", n.seed);
   return n;
-}
-
-template <typename T>
-py::array_t<T> image(const std::vector<T>& v, int h, int w, int ch = 1) {
-  std::vector<py::ssize_t> shape = {h, w};
-  if (ch > 1) shape.push_back(ch);
-  py::array_t<T> a(shape);
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
 }
 
 Eigen::Vector3d vec3(const std::vector<double>& v, const char* name) {

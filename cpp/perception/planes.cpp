@@ -3,6 +3,7 @@
 
 #include <pcl/ModelCoefficients.h>
 #include <pcl/PointIndices.h>
+#include <pcl/console/print.h>
 #include <pcl/point_cloud.h>
 #include <pcl/point_types.h>
 #include <pcl/sample_consensus/method_types.h>
@@ -19,14 +20,20 @@ namespace {
 constexpr double kJumpAbs = 0.01, kJumpRel = 0.015;
 }  // namespace
 
-PlaneSet extractPlanes(const Frame& f, const PlaneParams& p) {
+int planeOf(const std::vector<Plane>& planes, const Eigen::Vector3f& pt, float distance) {
+  for (size_t q = 0; q < planes.size(); ++q)
+    if (std::abs(planes[q].signedDistance(pt)) <= distance) return static_cast<int>(q);
+  return -1;
+}
+
+PlaneSet extractPlanes(const Frame& f, const PlaneParams& p, bool classify) {
   if (!f.consistent()) throw PerceptionError("frame buffers do not match its size", "", "frame");
   if (p.max_planes < 0 || p.max_planes > 16) throw PerceptionError("max_planes must be in 0..16", "", "planes.max_planes");
   if (p.stride < 1 || p.stride > 16) throw PerceptionError("stride must be in 1..16", "", "planes.stride");
   if (!(p.distance > 0)) throw PerceptionError("distance must be positive", "", "planes.distance");
   const int W = f.width, H = f.height;
   PlaneSet out;
-  out.pixel_plane.assign(size_t(W) * H, -1);
+  if (classify) out.pixel_plane.assign(size_t(W) * H, -1);
 
   pcl::PointCloud<pcl::PointXYZ>::Ptr cloud(new pcl::PointCloud<pcl::PointXYZ>);
   std::vector<Eigen::Vector3f> normals;  // per sampled point; zero when undefined
@@ -42,6 +49,7 @@ PlaneSet extractPlanes(const Frame& f, const PlaneParams& p) {
   if (total < 10) return out;
   const size_t need = std::max<size_t>(10, static_cast<size_t>(p.min_fraction * total));
 
+  pcl::console::setVerbosityLevel(pcl::console::L_ALWAYS);  // RANSAC's degenerate-sample notes are not for users
   pcl::SACSegmentation<pcl::PointXYZ> seg;
   seg.setModelType(pcl::SACMODEL_PLANE);
   seg.setMethodType(pcl::SAC_RANSAC);
@@ -73,8 +81,12 @@ PlaneSet extractPlanes(const Frame& f, const PlaneParams& p) {
       ++with_normal;
       if (std::abs(normals[i].dot(pl.normal)) >= cos_agree) ++agree;
     }
-    if (with_normal > 0 && agree >= p.normal_agreement * with_normal) out.planes.push_back(pl);
-    else ++failures;
+    if (with_normal > 0 && agree >= p.normal_agreement * with_normal) {
+      pl.inliers = static_cast<int>(inliers.indices.size()) * p.stride * p.stride;
+      out.planes.push_back(pl);
+    } else {
+      ++failures;
+    }
     // Remove the inliers from the working cloud either way.
     std::vector<char> is_in(cloud->size(), 0);
     for (int i : inliers.indices) is_in[i] = 1;
@@ -89,17 +101,16 @@ PlaneSet extractPlanes(const Frame& f, const PlaneParams& p) {
     cloud = rest;
     normals.swap(rest_normals);
   }
+  if (!classify) return out;
   // Full-resolution classification: the first (largest) plane within distance wins.
   const float dist = static_cast<float>(p.distance);
+  for (auto& pl : out.planes) pl.inliers = 0;
   for (int k = 0; k < W * H; ++k) {
     if (!f.valid(k)) continue;
-    const Eigen::Vector3f pt = f.point(k);
-    for (size_t q = 0; q < out.planes.size(); ++q)
-      if (std::abs(out.planes[q].signedDistance(pt)) <= dist) {
-        out.pixel_plane[k] = static_cast<int8_t>(q);
-        ++out.planes[q].inliers;
-        break;
-      }
+    const int q = planeOf(out.planes, f.point(k), dist);
+    if (q < 0) continue;
+    out.pixel_plane[k] = static_cast<int8_t>(q);
+    ++out.planes[q].inliers;
   }
   return out;
 }

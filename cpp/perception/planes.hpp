@@ -14,7 +14,7 @@ struct PlaneParams {
   int max_planes = 4;               ///< planes extracted at most, 0..16
   double distance = 0.015;          ///< metres from the plane for an inlier
   double min_fraction = 0.08;       ///< a plane holds at least this share of the valid sampled points, (0, 1]
-  int iterations = 200;             ///< RANSAC iterations per plane
+  int iterations = 100;             ///< RANSAC iterations per plane
   int stride = 8;                   ///< subsample every stride-th pixel in rows and columns, 1..16
   double normal_agreement = 0.6;    ///< a plane is real when this share of its sampled inliers have a local
   double normal_angle = 25;         ///<   normal within normal_angle degrees of the plane's (not a slice
@@ -26,19 +26,25 @@ struct PlaneParams {
 struct Plane {
   Eigen::Vector3f normal = Eigen::Vector3f::UnitZ();
   float d = 0;
-  int inliers = 0;       ///< full-resolution pixels within distance of the plane (first plane wins)
+  int inliers = 0;       ///< full-resolution pixels within distance of the plane (first plane wins); without
+                         ///<   the classification, the sampled inliers times stride^2 (an estimate)
   /** \brief Signed distance of a point (positive on the sensor's side). */
   float signedDistance(const Eigen::Vector3f& p) const { return normal.dot(p) + d; }
 };
 
-/** \brief The planes, largest first, and per pixel the index of its plane (-1 = none or no depth). */
+/** \brief The planes, largest first, and per pixel the index of its plane (-1 = none or no depth; empty when
+ *  the pixels were not classified). */
 struct PlaneSet {
   std::vector<Plane> planes;
   std::vector<int8_t> pixel_plane;
 };
 
-/** \brief Extracts the dominant planes (deterministic: PCL's RANSAC with a fixed seed). */
-PlaneSet extractPlanes(const Frame& frame, const PlaneParams& params = {});
+/** \brief Extracts the dominant planes (deterministic: PCL's RANSAC with a fixed seed); with `classify`, also
+ *  the plane of every pixel (planeOf() does it for one pixel on demand). */
+PlaneSet extractPlanes(const Frame& frame, const PlaneParams& params = {}, bool classify = true);
+
+/** \brief The first plane within `distance` of a point, or -1. */
+int planeOf(const std::vector<Plane>& planes, const Eigen::Vector3f& point, float distance);
 
 }  // namespace perception
 }  // namespace knowbot

@@ -338,8 +338,14 @@ SegmentResult segmentSeeded(const Frame& raw, double dot_row, double dot_col, co
 
   Surface surf(f, p);
   // 2. Planes; the dot lies on them, behind them (faces of the pointed object), or in front (discarded).
-  res.planes = extractPlanes(f, p.planes);
+  res.planes = extractPlanes(f, p.planes, false);  // pixels are classified on demand, as the region reaches them
   const float pd = static_cast<float>(p.planes.distance);
+  std::vector<int8_t> pixel_plane(N, -2);           // -2 not yet classified
+  auto plane_of = [&](int k) {
+    int8_t& v = pixel_plane[k];
+    if (v == -2) v = static_cast<int8_t>(planeOf(res.planes.planes, f.point(k), pd));
+    return static_cast<int>(v);
+  };
   std::vector<char> discard(res.planes.planes.size(), 0);
   float best_abs = pd + 1;
   for (size_t q = 0; q < res.planes.planes.size(); ++q) {
@@ -381,7 +387,7 @@ SegmentResult segmentSeeded(const Frame& raw, double dot_row, double dot_col, co
       Eigen::Vector3f n;
       if (surf.normal(k, n) && n.dot(res.tangent.normal) >= cos_same) return false;
     }
-    const int q = res.planes.pixel_plane[k];
+    const int q = plane_of(k);
     if (q < 0 || !discard[q] || on_face[k]) return true;
     // Near a discarded plane but not along it (the foot of an object standing on it): not the plane.
     Eigen::Vector3f n;
@@ -454,7 +460,7 @@ SegmentResult segmentSeeded(const Frame& raw, double dot_row, double dot_col, co
     if (r == H - 1) res.borders |= 2;
     if (c == 0) res.borders |= 4;
     if (c == W - 1) res.borders |= 8;
-    if (res.seed_plane >= 0 && res.planes.pixel_plane[k] == res.seed_plane) ++on_seed_plane;
+    if (res.seed_plane >= 0 && plane_of(k) == res.seed_plane) ++on_seed_plane;
   }
   res.points = static_cast<int>(region.size());
   const bool spans = (res.borders & 3) == 3 || (res.borders & 12) == 12;

@@ -296,7 +296,8 @@ def _dot_detection_result(rows: list[dict[str, Any]], out: Path | None) -> Exper
                "false alarm rate": fa, "mean error px": float(np.mean(errs)) if errs else None,
                "95th percentile error px": float(np.quantile(errs, 0.95)) if errs else None,
                "max error px": float(np.max(errs)) if errs else None,
-               "target": ">= 99 % detected, <= 1 % false alarms, <= 2 px",
+               "detected dots beyond 2 px": int(sum(e > 2.0 for e in errs)),
+               "target": ">= 99 % detected, <= 1 % false alarms, <= 2 px (95th percentile)",
                "target met": "yes" if rate >= 0.99 and fa <= 0.01 and errs and np.quantile(errs, 0.95) <= 2.0 else "no"}
     clean_rows = [{k: v for k, v in r.items() if not k.startswith("_")} for r in rows]
     if out:

@@ -225,3 +225,26 @@ def test_seeded_segmentation_on_a_real_cloud():
         r = Tagger().tag(f, interior_pixel(truth & f.valid))
         s = segmentation_score(r.mask, truth, f.valid)
         assert r.tagged and s.dr > 0.9 and s.far < 0.05, (label, s)
+
+
+def test_binding_boundaries(cabinet):
+    """The core's numpy boundary: wrong shapes and dtypes are a ValueError naming the expected shape; sliced and
+    non-contiguous arrays are accepted; empty images are refused."""
+    _, shot = cabinet
+    P = _core.perception
+    rgb, xyz = shot.frame.rgb, shot.frame.xyz
+    with pytest.raises(ValueError, match="height, width, 3"):
+        P.segment(rgb[..., 0], xyz, 10, 10)
+    with pytest.raises(ValueError, match="480, 640"):
+        P.segment(rgb, xyz[:100], 10, 10)
+    with pytest.raises(ValueError):
+        P.segment(np.zeros((0, 0, 3), np.uint8), np.zeros((0, 0, 3), np.float32), 0, 0)
+    with pytest.raises(ValueError, match="foreground"):
+        P.detect_dots(rgb, xyz, np.zeros((10, 10), np.uint8))
+    flipped = np.ascontiguousarray(rgb[:, ::-1])[:, ::-1]  # a negative-stride view: copied, not refused
+    r = P.segment(flipped, xyz.astype(np.float64), *shot.dot)  # float64 points are cast
+    assert r["outcome"] == "object" and r["mask"].shape == (480, 640)
+    with pytest.raises(KnowbotError, match="unknown parameter"):
+        P.segment(rgb, xyz, *shot.dot, {"segment.nope": 1})
+    with pytest.raises(KnowbotError, match="outside"):
+        P.segment(rgb, xyz, 1000.0, 5.0)
