@@ -62,7 +62,8 @@ target_compile_definitions(knowbot_perception PRIVATE ${PCL_DEFINITIONS})
 # Only the PCL libraries used (PCL_LIBRARIES would also link VTK and the grabbers into _core).
 target_link_libraries(knowbot_perception PUBLIC Eigen3::Eigen PRIVATE ${OpenCV_LIBS} ${PCL_COMMON_LIBRARIES}
                       ${PCL_IO_LIBRARIES} ${PCL_SAMPLE_CONSENSUS_LIBRARIES} ${PCL_SEGMENTATION_LIBRARIES})
-target_compile_options(knowbot_perception PRIVATE -Wall -Wextra)
+# -fno-trapping-math lets GCC vectorise the branch-free float loops (no FP exception traps are used).
+target_compile_options(knowbot_perception PRIVATE -Wall -Wextra -fno-trapping-math)
 
 # The simulated RGB-D camera (boxes and cylinders, laser dot, depth noise): used by the experiments and the
 # simulated robot.
@@ -104,8 +105,6 @@ endif()
 if(KNOWBOT_BUILD_BENCH)
   add_executable(bench_gridmap bench/bench_gridmap.cpp)
   target_link_libraries(bench_gridmap PRIVATE knowbot_gridmap)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench/bench_perception.cpp)  # (still being written on its branch)
-    add_executable(bench_perception bench/bench_perception.cpp)
-    target_link_libraries(bench_perception PRIVATE knowbot_perception knowbot_sim)
-  endif()
+  add_executable(bench_perception bench/bench_perception.cpp)
+  target_link_libraries(bench_perception PRIVATE knowbot_perception knowbot_sim)
 endif()

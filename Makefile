@@ -65,6 +65,7 @@ bench: build
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
 	$(PIN) $(PY) bench/bench_language.py --out bench/results/language.json
 	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
+	$(PIN) $(PY) bench/bench_perception.py --out bench/results/perception.json
 
 clean:
 	rm -rf build out $(VENV)
