@@ -11,6 +11,7 @@
 :- use_module(domain).
 :- use_module(world_knowledge).
 :- use_module(spatial).
+:- use_module(profile).
 
 :- dynamic kb_counter/1.
 kb_counter(0).
@@ -56,7 +57,7 @@ dispatch(echo, Req, Req.x).
 dispatch(new_kb, _, KB) :-
     retract(kb_counter(N0)), N is N0 + 1, assertz(kb_counter(N)),
     atom_concat(kb_, N, KB),
-    domain_declare(KB), world_declare(KB).
+    domain_declare(KB), world_declare(KB), profile_declare(KB).
 dispatch(drop_kb, Req, true) :-
     kb(Req, KB),
     forall(( current_predicate(KB:P/A), functor(H, P, A), predicate_property(KB:H, dynamic) ),
@@ -145,6 +146,10 @@ dispatch(relation_start, Req, B) :-
 dispatch(stats, Req, _{instances: NI, cells: NC, concepts: NK}) :-
     kb(Req, KB), aggregate_all(count, KB:inst(_, _), NI),
     aggregate_all(count, KB:map_cell(_, _, _, _, _), NC), aggregate_all(count, KB:concept(_), NK).
+
+%   The user profiles (profile.pl): sensing descriptors, sd_grounding counts, preference models.
+dispatch(Op, Req, Result) :-
+    profile_op(Op), kb(Req, KB), profile_dispatch(Op, KB, Req, Result).
 
 range_json(R, null) :- var(R), !.
 range_json([A, B], [A1, B1]) :- ( var(A) -> A1 = null ; A1 = A ), ( var(B) -> B1 = null ; B1 = B ).

@@ -481,7 +481,8 @@ class KnowledgeBase:
 
     # ---- save and load -----------------------------------------------------------------------------
     def save(self, directory: str | Path) -> Path:
-        """Saves the whole world knowledge (instances, robot, semantic map, user domain files) to a
+        """Saves the whole world knowledge (instances, robot, semantic map, user domain files, the users'
+        profiles of :mod:`knowbot.profile`) to a
         directory, atomically: it is written beside and swapped in, so a failure leaves the old one."""
         directory = Path(directory)
         parent = directory.resolve().parent
@@ -489,7 +490,8 @@ class KnowledgeBase:
         tmp = Path(tempfile.mkdtemp(prefix=f".{directory.name}.", dir=parent))
         try:
             doc = {"format": FORMAT, "version": FORMAT_VERSION, "params": asdict(self.params),
-                   "domain": [], "world": self._call("dump"), "semantic_map": None}
+                   "domain": [], "world": self._call("dump"), "semantic_map": None,
+                   "profile": self._call("profile_dump")}  # user knowledge (knowbot.profile)
             for k, f in enumerate(self.domain_files):
                 name = f"domain/{k}_{f.name}"
                 (tmp / "domain").mkdir(exist_ok=True)
@@ -542,6 +544,8 @@ class KnowledgeBase:
                 kb._call("load_map", text=sgm.to_prolog(), source=sgm.source)
                 kb.semantic_map = sgm
             kb._call("restore", world=doc["world"])
+            if doc.get("profile") is not None:  # absent in files saved before knowbot.profile
+                kb._call("profile_restore", profile=doc["profile"])
         except KnowbotError as e:
             kb.close()
             raise KnowbotError(e.problem, path=str(f), field=e.field) from None
