@@ -40,6 +40,7 @@ profile_op(sd_sense).
 profile_op(sd_sensed).
 profile_op(sd_classify).
 profile_op(sd_filter).
+profile_op(sd_analyse).
 profile_op(sd_counts).
 profile_op(sd_add).
 profile_op(sd_forget).
@@ -78,10 +79,11 @@ profile_dispatch(sd_declare, KB, Req, N) :-
                          retract(KB:sd_sensed(E, Name, V))) )),
     aggregate_all(count, KB:sd_descriptor(_), N).
 profile_dispatch(sd_descriptors, KB, _, Docs) :-
-    findall(_{name: D, values: Vs, words: Ws},
+    findall(_{name: D, values: Vs, words: Ws, pairs: Ps},
             ( KB:sd_descriptor(D),
-              findall(V, KB:sd_word(_, D, V), Vs0), sort(Vs0, Vs),
-              findall(W, KB:sd_word(W, D, _), Ws) ), Docs).
+              findall(V, KB:sd_word(_, D, V), Vs0), list_to_set(Vs0, Vs),
+              findall(W, KB:sd_word(W, D, _), Ws),
+              findall([W, V], KB:sd_word(W, D, V), Ps) ), Docs).
 %   What sensing gave: facts [[Entity, Descriptor, Value], ...] replace those of the same entities
 %   (all of them with replace: true).
 profile_dispatch(sd_sense, KB, Req, N) :-
@@ -109,6 +111,17 @@ profile_dispatch(sd_classify, KB, Req, Docs) :-
 profile_dispatch(sd_filter, KB, Req, Es) :-
     to_atoms(Req.entities, Es0), to_atoms(Req.words, Ws),
     include([E]>>forall(member(W, Ws), ( KB:sd_word(W, D, V), KB:sd_sensed(E, D, V) )), Es0, Es).
+%   One step of Algorithm 3 in one request: the words classified, the entities that have the known
+%   words' values (of these words, and of these words with the earlier ones, said), and the user's counts.
+profile_dispatch(sd_analyse, KB, Req, _{classified: Cl, now: Now, all: All, counts: Rows}) :-
+    profile_dispatch(sd_classify, KB, Req, Cl),
+    to_atoms(Req.words, Ws), to_atoms(Req.said, Said), to_atoms(Req.entities, Es0),
+    include([W]>>(KB:sd_word(W, _, _)), Ws, KWs),
+    append(Said, KWs, AllWs0), list_to_set(AllWs0, AllWs), include([W]>>(KB:sd_word(W, _, _)), AllWs, KAll),
+    include([E]>>forall(member(W, KWs), ( KB:sd_word(W, D, V), KB:sd_sensed(E, D, V) )), Es0, Now),
+    include([E]>>forall(member(W, KAll), ( KB:sd_word(W, D, V), KB:sd_sensed(E, D, V) )), Es0, All),
+    (   Req.user == null -> Rows = []
+    ;   text_arg(Req, user, U), findall([W, E, N], KB:sd_grounding(U, W, E, N), Rows) ).
 profile_dispatch(sd_counts, KB, Req, Rows) :-
     text_arg(Req, user, U),
     findall([W, E, N], KB:sd_grounding(U, W, E, N), Rows).

@@ -106,6 +106,7 @@ def _load_all() -> None:
     from knowbot.experiments import maps  # noqa: F401  (registers table-3.1, table-3.2, rooms)
     from knowbot.experiments import grounding  # noqa: F401  (registers figure-3.18, huric-grounding)
     from knowbot.experiments import language  # noqa: F401  (registers huric, table-3.5)
+    from knowbot.experiments import profile  # noqa: F401  (registers figure-5.4, cdsr)
 
 
 _load_all()
