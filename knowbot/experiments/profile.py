@@ -22,6 +22,7 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
     try:
         pool = worlds["descriptors"].all_commands()
         totals: dict[str, dict[int, list[int]]] = {p: {k: [] for k in ks} for p in worlds}
+        answers: dict[str, dict[int, list[int]]] = {p: {k: [] for k in ks} for p in worlds}
         curves: dict[str, dict[int, list[float]]] = {p: {k: [0.0] * commands for k in ks} for p in worlds}
         failed = {p: 0 for p in worlds}
         prog = Progress("figure-5.4", total=len(ks) * runs, delay=0.5)
@@ -41,6 +42,7 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
                         failed[p] += not ok
                         curves[p][k][i] += total / runs
                     totals[p][k].append(total)
+                    answers[p][k].append(user.answers)
                 prog.step(f"{k} descriptors known, run {run + 1}")
     finally:
         for w in worlds.values():
@@ -49,22 +51,28 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
     for k in ks:
         o, b = totals["descriptors"][k], totals["two-step"][k]
         mo, mb = statistics.fmean(o), statistics.fmean(b)
+        uo = mo + statistics.fmean(answers["descriptors"][k])
+        ub = mb + statistics.fmean(answers["two-step"][k])
         rows.append({"descriptors known": k, "ours (mean)": mo, "ours (sd)": statistics.pstdev(o),
                      "two-step (mean)": mb, "two-step (sd)": statistics.pstdev(b),
-                     "fewer interactions": 1 - mo / mb if mb else 0.0})
+                     "fewer interactions": 1 - mo / mb if mb else 0.0,
+                     "utterances ours": uo, "utterances two-step": ub, "fewer utterances": 1 - uo / ub})
     few = [r for r in rows if r["descriptors known"] <= 2]
     summary = {
         "runs per point": runs, "commands per run": commands, "commands in the setting": len(pool),
         "reduction with 1 descriptor known": rows[0]["fewer interactions"],
         "reduction with 2 descriptors known": rows[1]["fewer interactions"],
         "reduction with all known": rows[-1]["fewer interactions"],
-        "target (>= 50 % fewer with few known) met at 1 known": rows[0]["fewer interactions"] >= 0.5,
-        "target met at 1 and 2 known": all(r["fewer interactions"] >= 0.5 for r in few),
+        "fewer utterances (descriptions and yes/no answers) with 1 known": rows[0]["fewer utterances"],
+        "target (>= 50 % fewer interactions with few known) met at 1 known":
+            "yes" if rows[0]["fewer interactions"] >= 0.5 else "no",
+        "target met at 1 and 2 known": "yes" if all(r["fewer interactions"] >= 0.5 for r in few) else "no",
         "commands not executed within 40 descriptions": dict(failed),
     }
     res = ExperimentResult(
         "figure-5.4", f"Fig. 5.4: interactions for {commands} commands (mean of {runs} runs) vs sensing descriptors known",
-        ["descriptors known", "ours (mean)", "ours (sd)", "two-step (mean)", "two-step (sd)", "fewer interactions"],
+        ["descriptors known", "ours (mean)", "ours (sd)", "two-step (mean)", "two-step (sd)", "fewer interactions",
+         "utterances ours", "utterances two-step", "fewer utterances"],
         rows, summary=summary,
         reference="thesis Fig. 5.4: significantly fewer interactions with sensing descriptors; comparable when the "
                   "robot knows most descriptors; up to about 50 % fewer when it knows few",
@@ -75,7 +83,8 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
                "both pipelines pick at random among several matching blocks (the thesis's baseline rule); ours also "
                "asks about words it cannot sense, learns them (sd_grounding, Bayes' rule over the counts), combines "
                "the descriptions of one command and leaves out the blocks the user said no to",
-               "the simulated user does not adapt to the robot (a random descriptor not used yet)"])
+               "the simulated user does not adapt to the robot (a random descriptor not used yet)",
+               "utterances = interactions plus the user's yes / no to every action"])
     if out:
         from knowbot.experiments.plot import line_chart
 

@@ -259,6 +259,7 @@ class SimulatedUser:
     adaptive: bool = True
     worked: set[str] = field(default_factory=set)
     not_understood: set[str] = field(default_factory=set)
+    answers: int = 0
 
     def next_descriptor(self, names: Sequence[str], used: Sequence[str]) -> str:
         left = [d for d in names if d not in used]
@@ -272,7 +273,8 @@ class SimulatedUser:
 
     def run(self, world: BlocksWorld, cmd: Command, *, cap: int = 40) -> tuple[int, bool]:
         """Gives one command until it succeeds; returns the interactions (descriptions given) and
-        whether it succeeded within ``cap``."""
+        whether it succeeded within ``cap``. ``self.answers`` counts the yes / no answers given to the
+        robot's actions."""
         truth = world.truth()[cmd.target]
         names = list(truth)
         used = [cmd.descriptor]
@@ -282,6 +284,7 @@ class SimulatedUser:
             out = reply.outcome
             d = used[-1]
             if out.status == "ok":
+                self.answers += 1
                 if out.entity == cmd.target:
                     world.feedback(True)
                     self.worked.add(d)
