@@ -17,6 +17,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kb",
     "pnp",
     "language",
+    "profile",
 )
 
 

@@ -100,3 +100,160 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
             title="cumulative interactions over the commands (1 and 2 descriptors known)",
             xlabel="commands given", ylabel="cumulative interactions")
     return res
+
+
+def _learn(model, prefs, key, grid, room, user, rng, *, cap: int, extra: int = 0, min_good: int = 0,
+           snapshots: list | None = None):
+    """Feedback rounds: the robot goes to a pose sampled from the model, the user says whether it likes
+    it, until 90 % of the model's probability is in the user's region (the share of sampled poses that
+    satisfy the user). Returns the rounds needed (None: not within ``cap``) and the satisfaction per
+    round; then ``extra`` more rounds and until ``min_good`` good feedback (a source model in use)."""
+    inside = user.inside(room)
+    sat, done = [], None
+    for r in range(cap + extra + 1):
+        dm = model.density(grid)
+        s = dm.mass(inside)
+        sat.append(s)
+        if snapshots is not None:
+            snapshots.append((r, dm, list(model.feedback), s))
+        if done is None and s >= 0.9:
+            done = r
+        if (done is not None and r >= done + extra and model.n_good >= min_good) or r >= cap + extra:
+            break
+        x, y, _ = dm.sample(rng, 1, model.target)[0]
+        good = user.likes(room, x, y)
+        model.add_feedback(x, y, good)
+        if prefs is not None:
+            prefs.feedback(*key, x, y, good=good)
+    return done, sat
+
+
+@register("cdsr", "CDSR: feedback rounds to learn a user's preferred region, with and without transfer")
+def cdsr(data: Path, out: Path | None, *, seeds: int = 10, cap: int = 80, seed: int = 0) -> ExperimentResult:
+    import numpy as np
+
+    from knowbot.kb import KnowledgeBase
+    from knowbot.profile.cdsr import PreferenceModel
+    from knowbot.profile.preferences import Preferences
+    from knowbot.profile.rooms import USERS, office_row
+
+    row = office_row()
+    grid = row.grid
+    targets = {"office_b": "mirror image", "office_c": "same layout", "office_d": "cabinet moved"}
+    rounds: dict[tuple[str, str], list[float]] = {}
+    fails: dict[tuple[str, str], int] = {}
+    curves: dict[tuple[str, str], list[list[float]]] = {}
+    layouts: dict[str, dict] = {}
+    chosen_ok = chosen_all = 0
+    figs: dict[str, list] = {}
+    prog = Progress("cdsr", total=seeds * len(USERS), delay=0.5)
+
+    def record(key: tuple[str, str], done: int | None, sat: list[float]) -> None:
+        rounds.setdefault(key, []).append(cap if done is None else done)
+        fails[key] = fails.get(key, 0) + (done is None)
+        curves.setdefault(key, []).append((sat + [sat[-1]] * (cap + 1))[:cap + 1])
+
+    for s in range(seeds):
+        with KnowledgeBase() as kb:
+            prefs = Preferences(kb)
+            rng = np.random.default_rng([seed, s])
+            for u in USERS:  # each user teaches the robot in office_a first (§5.2.2: "the room to the right")
+                key = (u.name, "deliver", row.people["office_a"])
+                m = prefs.create(*key, target=row.person("office_a"), room=row.rooms["office_a"], area="office_a")
+                snaps = [] if (s == 0 and u is USERS[0]) else None
+                done, sat = _learn(m, prefs, key, grid, row.rooms["office_a"], u, rng, cap=cap, extra=0, min_good=3,
+                                   snapshots=snaps)
+                record(("office_a", "default"), done, sat)
+                if snaps is not None:
+                    figs["office_a"] = snaps
+            for u in USERS:
+                for room, kind in targets.items():
+                    # without transfer: the relation's default
+                    m0 = PreferenceModel("near", row.person(room), area=room)
+                    done, sat = _learn(m0, None, None, grid, row.rooms[room], u, rng, cap=cap)
+                    record((room, "default"), done, sat)
+                    # with transfer: chosen among every model stored (each user's, in office_a)
+                    key = (u.name, "deliver", row.people[room])
+                    rep = prefs.transfer(*key, target=row.person(room), room=row.rooms[room], grid=grid, area=room,
+                                         random_state=int(rng.integers(2 ** 31)))
+                    chosen_all += 1
+                    chosen_ok += rep.choice.chosen is not None and rep.choice.chosen.user == u.name
+                    if s == 0 and u is USERS[0]:
+                        layouts[room] = rep.to_dict()
+                    snaps = [] if (s == 0 and u is USERS[0] and room == "office_b") else None
+                    done, sat = _learn(rep.model, prefs, key, grid, row.rooms[room], u, rng, cap=cap,
+                                       extra=3 if snaps is not None else 0, snapshots=snaps)
+                    record((room, "transfer"), done, sat)
+                    if snaps is not None:
+                        figs["office_b"] = snaps
+                    prefs.forget(*key)
+                prog.step(f"seed {s + 1}, {u.name}")
+    rows = [{"room": "office_a", "layout": "source", "start": "default",
+             "rounds (mean)": statistics.fmean(rounds[("office_a", "default")]),
+             "rounds (median)": statistics.median(rounds[("office_a", "default")]),
+             "not within cap": fails[("office_a", "default")], "transfer / default": None}]
+    for room, kind in targets.items():
+        d, t = rounds[(room, "default")], rounds[(room, "transfer")]
+        for start, vals in (("default", d), ("transfer", t)):
+            rows.append({"room": room, "layout": kind, "start": start, "rounds (mean)": statistics.fmean(vals),
+                         "rounds (median)": statistics.median(vals), "not within cap": fails[(room, start)],
+                         "transfer / default": statistics.fmean(t) / statistics.fmean(d) if start == "transfer" else None})
+    ratio_b = statistics.fmean(rounds[("office_b", "transfer")]) / statistics.fmean(rounds[("office_b", "default")])
+    per_user = {}
+    n = len(USERS)
+    for k, u in enumerate(USERS):
+        per_user[u.name] = {room: [round(statistics.fmean(rounds[(room, st)][k::n]), 1) for st in ("default", "transfer")]
+                            for room in targets}
+    summary = {"users": [f"{u.name}: {u.distance} m from the {u.start.lower()} towards the {u.toward.lower()}, "
+                         f"radius {u.radius} m" for u in USERS],
+               "seeds": seeds, "cap (rounds)": cap,
+               "mirrored room: transfer / default rounds": ratio_b,
+               "target (transfer at least halves the rounds in the mirrored room) met": "yes" if ratio_b <= 0.5 else "no",
+               "models chosen from the same user": f"{chosen_ok}/{chosen_all}",
+               "per user [default, transfer] mean rounds": per_user,
+               "transfer office_a -> office_b (ann, seed 0)": layouts.get("office_b")}
+    res = ExperimentResult(
+        "cdsr", f"CDSR: feedback rounds until 90 % of sampled poses satisfy the user ({len(USERS)} users x {seeds} seeds)",
+        ["room", "layout", "start", "rounds (mean)", "rounds (median)", "not within cap", "transfer / default"], rows,
+        summary=summary,
+        reference="thesis §5.2.2 (a demonstration, no figures): the model learned in one office, transferred to its "
+                  "mirror image, needs less feedback there (Figs. 5.8, 5.9)",
+        notes=["four offices on a corridor, each with a desk, a chair (the person sits there), a cabinet and a door "
+               "(knowbot.profile.rooms); office_b is office_a's mirror image, office_c a copy, office_d has the "
+               "cabinet on the other wall",
+               "each user's hidden region is a disk placed by the same rule in every room; feedback is good inside it",
+               "a round = the robot samples a goal pose from the model, the user gives Boolean feedback; satisfaction = "
+               "the model's probability inside the region (what a large sample of goal poses would show)",
+               "near default: a ring at 1 m around the person within 2.5 m, inside the person's room; feedback "
+               "components sigma 0.1 m",
+               "the source model is learned in office_a until 90 % and at least 3 good feedback; transfer chooses among "
+               "every user's stored models (same task, same room type, most objects in common, own models first)",
+               f"runs that did not reach 90 % count as {cap} rounds"])
+    if out:
+        from knowbot.experiments.plot import line_chart
+        from knowbot.profile.render import heat_map, side_by_side
+
+        xs = list(range(cap + 1))
+        series = {}
+        for room in ("office_b", "office_d"):
+            for st in ("default", "transfer"):
+                c = np.array(curves[(room, st)]).mean(axis=0)
+                series[f"{room} {st}"] = (xs[:41], list(c[:41]))
+        line_chart(out / "cdsr-satisfaction.png", series, title="mean satisfaction vs feedback rounds",
+                   xlabel="feedback rounds", ylabel="share of poses the user likes", hlines={"90 %": 0.9})
+        for room, name, caption in (("office_a", "cdsr-figure-5.8.png", "office_a from the default"),
+                                    ("office_b", "cdsr-figure-5.9.png", "office_b transferred")):
+            snaps = figs.get(room)
+            if not snaps:
+                continue
+            first_bad = next((k for k, (_, _, fb, _) in enumerate(snaps) if sum(not f.good for f in fb) >= 2), None)
+            picks = [0, first_bad if first_bad is not None else min(2, len(snaps) - 1), len(snaps) - 1]
+            r_obj = row.rooms[room]
+            panels = []
+            for tag, k in zip("abc", picks):
+                r, dm, fb, sat = snaps[k]
+                panels.append(heat_map(grid, dm.full(), crop=row.bounds[room], objects=r_obj.objects, feedback=fb,
+                                       region=USERS[0].region(r_obj), target=row.person(room), scale=3,
+                                       title=f"({tag}) {len(fb)} feedback, {100 * sat:.0f} % liked"))
+            side_by_side(out / name, panels)
+    return res

@@ -155,8 +155,9 @@ class PreferenceModel:
         target: its reference.
         sigma: the fixed standard deviation (metres) of every feedback component (covariance σ²I).
         feedback: the Boolean feedback so far, in order.
-        prior: the transferred default (a :class:`~knowbot.profile.transfer.TransferredPrior`), used
-            instead of DPD(x | r) times it; None for the relation's default.
+        prior: the transferred default (a :class:`~knowbot.profile.transfer.TransferredPrior`): the
+            model's default is then DPD(x | r) times it, mixed with ``prior.floor`` of DPD(x | r) itself;
+            None for the relation's default.
         area: keep the model inside this area of the grid (the target's room), when the grid has areas.
         params: the default densities.
         clearance: keep sampled poses this far (metres) from anything not free.
@@ -169,7 +170,7 @@ class PreferenceModel:
     """
     relation: str
     target: Target
-    sigma: float = 0.2
+    sigma: float = 0.1
     feedback: list[Feedback] = field(default_factory=list)
     prior: Any = None
     area: str | None = None
@@ -211,10 +212,14 @@ class PreferenceModel:
         """The default of this model on a window: DPD(x | r), times the transferred prior if any."""
         win = win or self.window(grid)
         xs, ys = grid.coords(win)
-        d = default_density(self.relation, self.target, xs, ys, self.params)
+        d = np.broadcast_to(default_density(self.relation, self.target, xs, ys, self.params),
+                            (win[1] - win[0], win[3] - win[2]))
         if self.prior is not None:
-            d = d * self.prior.factor(xs, ys)
-        return np.broadcast_to(d, (win[1] - win[0], win[3] - win[2]))
+            t = d * self.prior.factor(xs, ys)
+            sd, st = d.sum(), t.sum()
+            if st > 0 and sd > 0:
+                d = (1 - self.prior.floor) * t / st + self.prior.floor * d / sd
+        return d
 
     def density(self, grid: FloorGrid) -> DensityMap:
         """Eq. 5.3 on a grid. \\raises KnowbotError: no free cell where the default has mass (a room

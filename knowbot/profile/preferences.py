@@ -49,7 +49,7 @@ class Preferences:
         params: the default densities of new models.
     """
 
-    def __init__(self, kb: Any, *, sigma: float = 0.2, params: DensityParams | None = None) -> None:
+    def __init__(self, kb: Any, *, sigma: float = 0.1, params: DensityParams | None = None) -> None:
         self.kb, self.sigma, self.params = kb, sigma, params or DensityParams()
 
     # ---- models ---------------------------------------------------------------------------------------

@@ -144,8 +144,8 @@ class RegionUser:
         return lambda xs, ys: np.hypot(xs - cx, ys - cy) <= r
 
 
-USERS = (RegionUser("ann", "Person", "Cabinet", 1.0), RegionUser("bob", "Person", "Door", 1.0),
-         RegionUser("carla", "Cabinet", "Person", 1.3), RegionUser("dan", "Door", "Person", 1.6))
+USERS = (RegionUser("ann", "Person", "Cabinet", 1.0, 0.6), RegionUser("bob", "Person", "Door", 1.0, 0.6),
+         RegionUser("carla", "Cabinet", "Person", 1.3, 0.6), RegionUser("dan", "Door", "Person", 1.6, 0.6))
 """The experiment's users: ann likes the robot a metre from the person towards the cabinet; bob, towards
 the door; carla, by the cabinet on the person's side; dan, on the way in from the door."""
 

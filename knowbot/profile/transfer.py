@@ -9,7 +9,7 @@ and the relation is kept when it is meaningful — when the fitted classifier ac
 ``threshold`` of the poses the default would have offered (a relation that any pose satisfies tells
 nothing). **Re-project**: the qualitative relation graphs of both rooms (near/far and
 front/behind/left/right between the objects) say whether the new room is the same layout or its mirror
-image; the kept relations are evaluated in the new room (a mirror turns the angles around: left is
+image, and which objects moved (most of their edges disagree: they are left out); the kept relations are evaluated in the new room (a mirror turns the angles around: left is
 right) and their product, times the relation's default, is the new model's default.
 """
 from __future__ import annotations
@@ -131,11 +131,13 @@ def match_objects(src: RoomLayout, dst: RoomLayout) -> dict[str, str]:
 @dataclass
 class LayoutComparison:
     """How the target room's layout relates to the source's: ``identity`` or ``mirror`` (the one more
-    edges agree with), the edges compared and how many agree under each."""
+    edges agree with), the edges compared and how many agree under each, and the objects that moved
+    (source labels: most of their edges disagree under that transform)."""
     transform: str
     edges: int
     identity: int
     mirror: int
+    moved: list[str] = field(default_factory=list)
 
     @property
     def agreement(self) -> float:
@@ -147,6 +149,7 @@ def compare_layouts(src: RoomLayout, dst: RoomLayout, matching: dict[str, str], 
     left and right swapped."""
     gs, gd = RelationGraph.of(src, t_near=t_near), RelationGraph.of(dst, t_near=t_near)
     n = ident = mirr = 0
+    pairs = []
     for (a, b), (near, d) in gs.edges.items():
         if a not in matching or b not in matching:
             continue
@@ -156,7 +159,15 @@ def compare_layouts(src: RoomLayout, dst: RoomLayout, matching: dict[str, str], 
         n += 1
         ident += other == (near, d)
         mirr += other == (near, MIRROR[d])
-    return LayoutComparison("mirror" if mirr > ident else "identity", n, ident, mirr)
+        pairs.append((a, b, other == (near, d), other == (near, MIRROR[d])))
+    transform = "mirror" if mirr > ident else "identity"
+    k = 3 if transform == "mirror" else 2
+    moved = []
+    for o in matching:
+        mine = [p[k] for p in pairs if o in (p[0], p[1])]
+        if mine and sum(mine) < 0.5 * len(mine):
+            moved.append(o)
+    return LayoutComparison(transform, n, ident, mirr, moved)
 
 
 # ---- Algorithm 4 -----------------------------------------------------------------------------------------
@@ -252,9 +263,10 @@ def abstract_model(objects: Sequence[LayoutObject], good: np.ndarray, reference:
 @dataclass
 class TransferredPrior:
     """The abstract model re-projected into a new room: for each kept relation the object it refers to
-    there, and whether the room is the mirror image of the source. Its factor at a pose is the product
-    over the relations of (floor + (1 - floor) · density / peak): a relation that does not hold in the
-    new room lowers the prior there, it does not zero it."""
+    there, and whether the room is the mirror image of the source. Its factor at a pose is
+    Π (density / peak) over the relations; the model's default is the mixture (1 - floor) · DPD · factor
+    + floor · DPD (each normalised): the relation's plain default keeps ``floor`` of the probability, so a
+    transfer that is wrong in the new room can still be corrected by the user's feedback."""
     relations: list[AbstractRelation]
     objects: dict[str, LayoutObject]  # relation's source object label -> the object in the new room
     mirror: bool = False
@@ -267,8 +279,7 @@ class TransferredPrior:
             obj = self.objects.get(r.object)
             if obj is None:
                 continue
-            v = metric_of(obj, r.metric, xs, ys, mirror=self.mirror)
-            out = out * (self.floor + (1 - self.floor) * r.pdf(v) / r.peak())
+            out = out * (r.pdf(metric_of(obj, r.metric, xs, ys, mirror=self.mirror)) / r.peak())
         return out
 
     def to_doc(self) -> dict[str, Any]:
@@ -383,7 +394,7 @@ def transfer(source: PreferenceModel, source_room: RoomLayout, target_room: Room
                            params=source.params, clearance=source.clearance)
     ref = base.sample(source_grid if source_grid is not None else grid, np.random.default_rng(random_state),
                       reference_samples)[:, :2]
-    objs = [source_room.object(lbl) for lbl in matching]
+    objs = [source_room.object(lbl) for lbl in matching if lbl not in layout.moved]  # moved objects tell nothing
     rels = abstract_model(objs, good, ref, threshold=threshold, max_components=max_components,
                           random_state=random_state)
     prior = TransferredPrior(rels, {s: target_room.object(d) for s, d in matching.items()},
