@@ -33,7 +33,7 @@ deps:
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pyswip pytest hypothesis
+	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy scikit-learn pyswip pytest hypothesis
 
 venv: deps $(PY)
 
@@ -52,6 +52,7 @@ demo: build
 
 test: build
 	@$(PY) -c "import hypothesis" 2>/dev/null || $(PY) -m pip install -q hypothesis
+	@$(PY) -c "import sklearn" 2>/dev/null || $(PY) -m pip install -q scikit-learn
 	ctest --test-dir $(BUILD) --output-on-failure --no-tests=error
 	$(PY) -m pytest -q tests/python
 
@@ -62,6 +63,7 @@ bench: build
 	$(PIN) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
 	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
+	$(PIN) $(PY) bench/bench_profile.py --out bench/results/profile.json
 
 clean:
 	rm -rf build out $(VENV)

@@ -79,14 +79,23 @@ def default_density(relation: str, target: Target, xs: np.ndarray, ys: np.ndarra
     \\raises KnowbotError: an unknown relation, a directional one for a reference without a front."""
     if relation not in RELATIONS:
         raise KnowbotError(f"no default density for {relation!r} (relations: {', '.join(RELATIONS)})", field="relation")
+    if relation == "far":  # 1 (to 1e-8) beyond t_near + 18 spreads: computed only inside that box
+        r = params.t_near + 18 * params.far_spread
+        out = np.ones((ys.shape[0], xs.shape[1]))
+        ci = np.nonzero(np.abs(xs[0] - target.x) <= r)[0]
+        ri = np.nonzero(np.abs(ys[:, 0] - target.y) <= r)[0]
+        if ci.size and ri.size:
+            sx, sy = xs[:, ci[0]:ci[-1] + 1], ys[ri[0]:ri[-1] + 1, :]
+            d = np.hypot(sx - target.x, sy - target.y)
+            out[ri[0]:ri[-1] + 1, ci[0]:ci[-1] + 1] = 1.0 / (1.0 + np.exp(np.minimum(-(d - params.t_near)
+                                                                                  / params.far_spread, 50.0)))
+        return out
     dx, dy = xs - target.x, ys - target.y
     d = np.hypot(dx, dy)
     if relation == "near":
         return np.where(d < params.t_near, np.exp(-0.5 * ((d - params.near_distance) / params.near_spread) ** 2), 0.0)
     if relation == "next_to":
         return np.where(d < params.t_next, np.exp(-0.5 * ((d - params.next_distance) / params.next_spread) ** 2), 0.0)
-    if relation == "far":
-        return 1.0 / (1.0 + np.exp(-(d - params.t_near) / params.far_spread))
     if target.theta is None:
         raise KnowbotError(f"{target.label} has no front: '{relation}' needs one (use near)", field="relation")
     cone = math.radians(params.cone_deg)
@@ -97,7 +106,8 @@ def default_density(relation: str, target: Target, xs: np.ndarray, ys: np.ndarra
 
 
 def _wrap(a: Any) -> Any:
-    return (a + np.pi) % (2 * np.pi) - np.pi
+    """Angles to [-pi, pi)."""
+    return a - (2 * np.pi) * np.floor((a + np.pi) / (2 * np.pi))
 
 
 @dataclass
@@ -222,30 +232,47 @@ class PreferenceModel:
         return d
 
     def density(self, grid: FloorGrid) -> DensityMap:
-        """Eq. 5.3 on a grid. \\raises KnowbotError: no free cell where the default has mass (a room
+        """Eq. 5.3 on a grid. \raises KnowbotError: no free cell where the default has mass (a room
         with no free space)."""
         win = self.window(grid)
-        free = grid.free(win, area=self.area, clearance=self.clearance)
-        base = self.default(grid, win) * free
-        if not free.any() or base.sum() <= 0:
+        n = len(self.feedback)
+        goods = [f for f in self.feedback if f.good]
+        bads = [f for f in self.feedback if not f.good]
+        full = None
+        if goods:
+            # GMM_good is zero beyond 4 sigma of its poses: eq. 5.3 has no mass outside their box
+            rad = 4 * self.sigma
+            sub = grid.window(min(f.x for f in goods) - rad, min(f.y for f in goods) - rad,
+                              max(f.x for f in goods) + rad, max(f.y for f in goods) + rad)
+            sub = (max(sub[0], win[0]), min(sub[1], win[1]), max(sub[2], win[2]), min(sub[3], win[3]))
+            if sub[0] < sub[1] and sub[2] < sub[3]:
+                if self.prior is None:  # the default is local: only the box is needed
+                    b = self.default(grid, sub) * grid.free(sub, area=self.area, clearance=self.clearance)
+                else:  # the transferred default is normalised over the whole window
+                    full = self.default(grid, win) * grid.free(win, area=self.area, clearance=self.clearance)
+                    b = full[sub[0] - win[0]:sub[1] - win[0], sub[2] - win[2]:sub[3] - win[2]]
+                xs, ys = grid.coords(sub)
+                g = self._mixture(grid, sub, xs, ys, goods, n) - self._mixture(grid, sub, xs, ys, bads, n)
+                p = b * np.clip(g, 0.0, None)
+                s = p.sum()
+                if s > 0:
+                    return DensityMap(grid, sub, p / s, "feedback")
+        base = full if full is not None else self.default(grid, win) * grid.free(win, area=self.area,
+                                                                                 clearance=self.clearance)
+        total = base.sum()
+        if total <= 0:
             where = f" in {self.area}" if self.area else ""
             raise KnowbotError(f"no free cell{where} where the robot could be {self.relation.replace('_', ' ')} "
                                f"{self.target.label}: the room has no free space there", field="grid")
-        n = len(self.feedback)
         if n == 0:
-            return DensityMap(grid, win, base / base.sum(), "default")
+            return DensityMap(grid, win, base / total, "default")
         xs, ys = grid.coords(win)
-        good = self._mixture(grid, win, xs, ys, [f for f in self.feedback if f.good], n)
-        bad = self._mixture(grid, win, xs, ys, [f for f in self.feedback if not f.good], n)
         flat = 1.0 / (2 * math.pi * self.sigma ** 2 * n)  # one component's height, weight 1/N
-        tries = ([(good, "feedback")] if self.n_good else []) + [(flat, "no good feedback yet" if not self.n_good
-                                                                   else "fallback")]
-        for g, status in tries:
-            p = base * np.clip(g - bad, 0.0, None)
-            s = p.sum()
-            if s > 0:
-                return DensityMap(grid, win, p / s, status)
-        return DensityMap(grid, win, base / base.sum(), "exhausted")
+        p = base * np.clip(flat - self._mixture(grid, win, xs, ys, bads, n), 0.0, None)
+        s = p.sum()
+        if s > 0:
+            return DensityMap(grid, win, p / s, "fallback" if goods else "no good feedback yet")
+        return DensityMap(grid, win, base / total, "exhausted")
 
     def _mixture(self, grid: FloorGrid, win: tuple[int, int, int, int], xs: np.ndarray, ys: np.ndarray,
                  fs: Sequence[Feedback], n: int) -> np.ndarray:

@@ -203,7 +203,9 @@ def metric_of(obj: LayoutObject, metric: str, xs: np.ndarray, ys: np.ndarray, *,
         return np.hypot(xs - obj.x, ys - obj.y)
     if obj.theta is None:
         raise KnowbotError(f"{obj.label} has no front: no angle from it", field="metric")
-    a = _wrap(np.arctan2(ys - obj.y, xs - obj.x) - obj.theta)
+    c, s = math.cos(obj.theta), math.sin(obj.theta)
+    dx, dy = xs - obj.x, ys - obj.y
+    a = np.arctan2(dy * c - dx * s, dx * c + dy * s)  # the angle from the front, in (-pi, pi]
     return -a if mirror else a
 
 
