@@ -192,8 +192,9 @@ class ReferringDialogue:
 
         toks = tokenize(text)
         head = list(target.tokens[target.head[0]:target.head[1]]) if target.head and target.head_known else []
-        if head and toks and toks[-1] in ("one", "ones"):  # "the red one"
-            toks = toks[:-1] + head
+        if head and any(t in ("one", "ones") for t in toks):  # "the red one", "the one on the left"
+            k = next(i for i, t in enumerate(toks) if t in ("one", "ones"))
+            toks = toks[:k] + head + toks[k + 1:]
         try:
             new = self.psi.extract(toks, element_type=target.element)
             if head and not new.head_known:  # "the red": the thing asked about
