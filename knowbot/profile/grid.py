@@ -88,7 +88,7 @@ class FloorGrid:
         c0 = max(0, math.floor((x0 - self.origin[0]) / res))
         c1 = min(w, math.ceil((x1 - self.origin[0]) / res) + 1)
         r0 = max(0, h - math.ceil((y1 - self.origin[1]) / res) - 1)
-        r1 = min(h, h - math.floor((y0 - self.origin[1]) / res) + 1)
+        r1 = min(h, h - math.floor((y0 - self.origin[1]) / res))
         return r0, max(r0, r1), c0, max(c0, c1)
 
     def coords(self, win: tuple[int, int, int, int]) -> tuple[np.ndarray, np.ndarray]:
