@@ -17,6 +17,8 @@ COMMAND_MODULES: tuple[str, ...] = (
     "kb",
     "pnp",
     "language",
+    "perception",
+    "sim",
     "profile",
 )
 

@@ -42,6 +42,7 @@ PARTICLES = ("on", "off", "up", "down", "left", "right", "around", "back", "over
 
 
 _PREP_CACHE: dict[tuple[str, ...], frozenset[tuple[str, ...]]] = {}
+_LU_CACHE: dict[tuple[str, ...], list[tuple[str, ...]]] = {}
 
 
 @dataclass(frozen=True)
@@ -73,7 +74,10 @@ class FrameRule:
     copula: bool = False  # "X is Y": the first role is the subject before the lexical unit
 
     def lu_tuples(self) -> list[tuple[str, ...]]:
-        return [tuple(lu.split()) for lu in self.lus]
+        got = _LU_CACHE.get(self.lus)
+        if got is None:
+            got = _LU_CACHE[self.lus] = [tuple(lu.split()) for lu in self.lus]
+        return got
 
 
 def R(name: str, kind: str, preps: tuple[str, ...] = (), classes: frozenset[str] | None = None, **kw) -> Role:
@@ -168,6 +172,9 @@ RULES: tuple[FrameRule, ...] = (
                        "return to base"), ()),
     FrameRule("Get_closer", ("come closer", "get closer", "move closer", "come here", "come near",
                              "approach me", "come over here", "closer", "come to me"), (MANNER_ROLE,)),
+    FrameRule("Identify", ("what is this", "what is that", "what's this", "what's that", "what is it",
+                           "do you know this", "do you know what this is", "tell me what this is",
+                           "what do you see", "recognize this", "recognise this"), ()),
     FrameRule("Stop", ("stop", "halt", "wait", "freeze", "stay", "stand still", "stop moving", "hold on",
                        "stay here", "wait here", "pause", "abort"), ()),
     # ---- context grammars -------------------------------------------------------------------------
