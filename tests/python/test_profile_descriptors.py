@@ -156,3 +156,19 @@ def test_psi_bad_input(psi):
     with pytest.raises(KnowbotError, match="a frame element"):
         psi.extract(42)
     assert not psi.extract("the shiny glorp").head_known
+
+
+def test_updates_are_transactions(kb):
+    dkb = DescriptorKB(kb, DESCRIPTOR_SETS["office"])
+    dkb.sense()
+    before = dkb.sensed()
+    with pytest.raises(KnowbotError, match="no instance labelled ghost"):
+        kb._call("sd_sense", facts=[["cab1", "colour", "red"], ["ghost", "colour", "red"]], replace=True)
+    assert dkb.sensed() == before  # the first fact was taken back with the rest
+    with pytest.raises(KnowbotError, match="not a sensing descriptor"):
+        kb._call("sd_sense", facts=[["cab1", "smell", "pine"]])
+    assert dkb.sensed() == before
+    dkb.add("shiny", "cab1", user="ann")
+    with pytest.raises(KnowbotError, match="no instance labelled ghost"):
+        dkb.add(["shiny", "old"], "ghost", user="ann")
+    assert dkb.counts("ann") == {("shiny", "cab1"): 1}
