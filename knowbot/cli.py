@@ -19,6 +19,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "language",
     "perception",
     "sim",
+    "profile",
 )
 
 
