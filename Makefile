@@ -33,7 +33,7 @@ deps:
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pyswip pytest hypothesis
+	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy pyswip pocketsphinx pytest hypothesis
 
 venv: deps $(PY)
 
