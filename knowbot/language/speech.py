@@ -1,0 +1,992 @@
+"""Speech in and out, offline: recognition with pocketsphinx on JSGF grammars, synthesis with espeak-ng.
+
+Recognition (:class:`Recognizer`) decodes an utterance on the active JSGF grammar, then measures how
+well the grammar explains the audio against an unconstrained phone loop run on the same audio, so an
+utterance outside the grammar (which a grammar search always forces onto some sentence of the
+grammar) is *rejected* with a reason instead of being taken for a command. Longer recordings and
+streams are split into utterances by pocketsphinx's voice-activity endpointer
+(:func:`split_utterances`, :meth:`Recognizer.recognize_stream`).
+
+Audio comes as a WAV file or bytes (any sample rate, mono or multi-channel, 8/16/24/32-bit PCM or
+float) or a numpy array; everything is converted to 16 kHz mono 16-bit (:func:`load_audio`).
+
+Synthesis (:func:`synthesize`, :func:`speak`, :func:`voices`) runs the ``espeak-ng`` program.
+
+Example::
+
+    from knowbot.language.speech import Recognizer, synthesize
+    jsgf = "#JSGF V1.0; grammar nav; public <cmd> = go to the (kitchen | office);"
+    rec = Recognizer({"nav": jsgf})
+    r = rec.recognize(synthesize("go to the kitchen"))
+    r.text, r.rejected        # ('go to the kitchen', False)
+"""
+from __future__ import annotations
+
+import io
+import math
+import os
+import re
+import shutil
+import subprocess
+import tempfile
+import time
+import wave
+from dataclasses import dataclass, field
+from math import gcd
+from pathlib import Path
+from typing import Any, Iterable, Iterator, Mapping, Union
+
+import numpy as np
+
+from knowbot.errors import KnowbotError
+
+SAMPLE_RATE = 16000
+"""The recogniser's sample rate (Hz): every input is resampled to it."""
+
+PHONE_LOOP = "_phone_loop"
+"""Name of the recogniser's internal phone-loop search (names starting with ``_`` are reserved)."""
+
+Audio = Union[str, os.PathLike, bytes, bytearray, np.ndarray]
+"""A WAV file path, the bytes of a WAV file, or samples (numpy, 16 kHz unless a rate is given)."""
+
+
+# ---------------------------------------------------------------------------------------------------
+# Audio input and output
+
+
+def load_audio(source: Audio, sample_rate: int | None = None) -> np.ndarray:
+    """Reads audio and converts it to what the recogniser takes: 16 kHz, mono, int16.
+
+    Args:
+        source: a WAV file path, the bytes of a WAV file, or a numpy array of samples, shape
+            ``(n,)`` or ``(n, channels)``: integers (int16 full scale; int32 and uint8 are
+            rescaled) or floats in [-1, 1].
+        sample_rate: the rate of a numpy array (default 16000); not used for WAV input, whose
+            header gives it.
+
+    Returns:
+        int16 samples at 16 kHz (channels averaged; other rates resampled polyphase).
+
+    Raises:
+        KnowbotError: a missing or unreadable file, bytes that are not WAV, an array of the wrong
+            shape or type, a non-positive sample rate, NaN or infinite samples.
+    """
+    path: str | None = None
+    if isinstance(source, np.ndarray):
+        data, rate = source, SAMPLE_RATE if sample_rate is None else int(sample_rate)
+    elif isinstance(source, (bytes, bytearray)):
+        data, rate = _read_wav(io.BytesIO(bytes(source)), "<bytes>")
+    elif isinstance(source, (str, os.PathLike)):
+        path = str(source)
+        p = Path(path)
+        if not p.is_file():
+            raise KnowbotError("no such audio file", path=path)
+        with open(p, "rb") as fh:
+            data, rate = _read_wav(fh, path)
+    else:
+        raise KnowbotError(f"audio must be a WAV path, WAV bytes or a numpy array, not {type(source).__name__}")
+    if rate <= 0:
+        raise KnowbotError(f"sample rate must be positive, not {rate}", path=path, field="sample_rate")
+    return _to_int16_mono_16k(np.asarray(data), rate, path)
+
+
+def _read_wav(fh: Any, name: str) -> tuple[np.ndarray, int]:
+    from scipy.io import wavfile
+
+    head = fh.read(12)
+    if len(head) == 0:
+        raise KnowbotError("the audio is empty (0 bytes), not a WAV file", path=name)
+    if len(head) < 12 or head[:4] not in (b"RIFF", b"RIFX", b"RF64") or head[8:12] != b"WAVE":
+        raise KnowbotError("not a WAV file (no RIFF/WAVE header); convert it, e.g. "
+                           "`sox in.mp3 -r 16000 -c 1 out.wav`", path=name)
+    fh.seek(0)
+    try:
+        import warnings
+
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")  # chunks scipy does not know (LIST, ...) are skipped
+            rate, data = wavfile.read(fh)
+    except Exception as e:  # scipy raises ValueError and others for damaged files
+        raise KnowbotError(f"cannot read this WAV file: {e}", path=name) from None
+    return data, int(rate)
+
+
+def _to_int16_mono_16k(data: np.ndarray, rate: int, path: str | None) -> np.ndarray:
+    if data.ndim == 2:
+        channels_last = data.shape[1] <= data.shape[0] or data.shape[1] <= 8
+        data = data if channels_last else data.T
+    elif data.ndim != 1:
+        raise KnowbotError(f"audio samples must have shape (n,) or (n, channels), not {data.shape}", path=path)
+    if data.dtype.kind == "f":
+        x = data.astype(np.float64)
+        if not np.all(np.isfinite(x)):
+            raise KnowbotError("the audio has NaN or infinite samples", path=path)
+        x = x * 32767.0
+    elif data.dtype == np.uint8:  # 8-bit WAV is unsigned, centred on 128
+        x = (data.astype(np.float64) - 128.0) * 256.0
+    elif data.dtype.kind in "iu":
+        bits = data.dtype.itemsize * 8
+        x = data.astype(np.float64) * (32768.0 / 2.0 ** (bits - 1)) if bits != 16 else data.astype(np.float64)
+    else:
+        raise KnowbotError(f"audio samples must be integers or floats, not {data.dtype}", path=path)
+    if x.ndim == 2:
+        x = x.mean(axis=1)
+    if rate != SAMPLE_RATE and len(x):
+        from scipy.signal import resample_poly
+
+        g = gcd(SAMPLE_RATE, rate)
+        x = resample_poly(x, SAMPLE_RATE // g, rate // g)
+    return np.clip(np.round(x), -32768, 32767).astype(np.int16)
+
+
+def write_wav(path: str | os.PathLike, samples: np.ndarray, sample_rate: int = SAMPLE_RATE) -> Path:
+    """Writes int16 (or float in [-1, 1]) mono samples as a 16-bit PCM WAV file; returns the path."""
+    x = np.asarray(samples)
+    if x.dtype.kind == "f":
+        x = np.clip(np.round(x * 32767.0), -32768, 32767)
+    x = x.astype("<i2")
+    p = Path(path)
+    try:
+        with wave.open(str(p), "wb") as w:
+            w.setnchannels(1)
+            w.setsampwidth(2)
+            w.setframerate(int(sample_rate))
+            w.writeframes(x.tobytes())
+    except OSError as e:
+        raise KnowbotError(f"cannot write the WAV file: {e.strerror or e}", path=str(p)) from None
+    return p
+
+
+# ---------------------------------------------------------------------------------------------------
+# Synthesis with espeak-ng
+
+
+@dataclass(frozen=True)
+class Voice:
+    """An espeak-ng voice: ``name`` is what ``voice=`` takes (a language such as ``en-us``, or a
+    voice file such as ``gmw/en-US``); add a variant with ``+``: ``en-us+f3``."""
+    name: str
+    language: str
+    gender: str
+    file: str
+    description: str
+
+
+def espeak_available() -> bool:
+    """Whether the ``espeak-ng`` program is on the PATH."""
+    return shutil.which("espeak-ng") is not None
+
+
+def _espeak() -> str:
+    exe = shutil.which("espeak-ng")
+    if exe is None:
+        raise KnowbotError("espeak-ng is not installed: `apt-get install espeak-ng` (Debian), "
+                           "or `make deps`")
+    return exe
+
+
+def voices(language: str | None = None, variants: bool = False) -> list[Voice]:
+    """The installed espeak-ng voices, optionally those of one language (``"en"``), or with
+    ``variants=True`` the variants (``f3``, ``m2``, ...) that ``voice+variant`` takes.
+
+    Raises:
+        KnowbotError: espeak-ng is not installed.
+    """
+    arg = "--voices=variant" if variants else (f"--voices={language}" if language else "--voices")
+    out = subprocess.run([_espeak(), arg], capture_output=True, text=True, timeout=30).stdout
+    found: list[Voice] = []
+    for line in out.splitlines()[1:]:
+        parts = line.split()
+        if len(parts) < 5:
+            continue
+        lang, gender, desc, vfile = parts[1], parts[2].split("/")[-1], parts[3], parts[4]
+        name = vfile.split("/")[-1] if variants else lang
+        found.append(Voice(name=name, language=lang, gender={"M": "male", "F": "female"}.get(gender, "-"),
+                           file=vfile, description=desc.replace("_", " ")))
+    return found
+
+
+def _espeak_args(voice: str, speed: int, pitch: int | None) -> list[str]:
+    if not isinstance(voice, str) or not re.fullmatch(r"[A-Za-z0-9_\-/]+(\+[A-Za-z0-9_\-]+)?", voice):
+        raise KnowbotError(f"not a voice name: {voice!r} (e.g. en-us, en-gb, en-us+f3; see `knowbot say "
+                           "--list-voices`)", field="voice")
+    if not 80 <= int(speed) <= 450:
+        raise KnowbotError(f"speed must be 80..450 words per minute, not {speed}", field="speed")
+    args = ["-v", voice, "-s", str(int(speed))]
+    if pitch is not None:
+        if not 0 <= int(pitch) <= 99:
+            raise KnowbotError(f"pitch must be 0..99, not {pitch}", field="pitch")
+        args += ["-p", str(int(pitch))]
+    return args
+
+
+def _run_espeak(args: list[str], text: str) -> subprocess.CompletedProcess:
+    if not isinstance(text, str) or not text.strip():
+        raise KnowbotError("nothing to say: the text is empty", field="text")
+    # The text goes on stdin, so a text beginning with '-' is never taken for an option.
+    r = subprocess.run([_espeak(), *args, "--stdin"], input=text.encode("utf-8"), capture_output=True,
+                       timeout=max(30.0, len(text) / 5.0))
+    if r.returncode != 0:
+        msg = r.stderr.decode("utf-8", "replace").strip() or f"exit status {r.returncode}"
+        field_ = "voice" if "voice" in msg.lower() else None
+        raise KnowbotError(f"espeak-ng failed: {msg}", field=field_)
+    return r
+
+
+def synthesize(text: str, path: str | os.PathLike | None = None, voice: str = "en-us", speed: int = 175,
+               sample_rate: int = SAMPLE_RATE, pitch: int | None = None) -> Path | np.ndarray:
+    """Speaks ``text`` with espeak-ng, into a WAV file or into memory.
+
+    Args:
+        text: what to say (plain text).
+        path: the WAV file to write; without it the samples are returned.
+        voice: an espeak-ng voice (``en-us``, ``en-gb``, ``en-us+f3`` ...; see :func:`voices`).
+        speed: words per minute, 80..450 (espeak-ng's default is 175).
+        sample_rate: the output rate (espeak-ng speaks at 22050 Hz; this resamples).
+        pitch: 0..99 (espeak-ng's default 50).
+
+    Returns:
+        the path written, or int16 mono samples at ``sample_rate``.
+
+    Raises:
+        KnowbotError: espeak-ng missing, an unknown voice, empty text, a speed or pitch out of range,
+            a path that cannot be written.
+
+    To play on the sound device use :func:`speak`.
+    """
+    args = _espeak_args(voice, speed, pitch)
+    if int(sample_rate) <= 0:
+        raise KnowbotError(f"sample_rate must be positive, not {sample_rate}", field="sample_rate")
+    with tempfile.TemporaryDirectory(prefix="knowbot-say-") as tmp:
+        raw = Path(tmp) / "say.wav"
+        _run_espeak([*args, "-w", str(raw)], text)
+        from scipy.io import wavfile
+
+        rate, data = wavfile.read(raw)
+    x = np.asarray(data, dtype=np.float64)
+    if x.ndim == 2:
+        x = x.mean(axis=1)
+    if rate != sample_rate and len(x):
+        from scipy.signal import resample_poly
+
+        g = gcd(int(sample_rate), int(rate))
+        x = resample_poly(x, int(sample_rate) // g, int(rate) // g)
+    samples = np.clip(np.round(x), -32768, 32767).astype(np.int16)
+    if path is None:
+        return samples
+    return write_wav(path, samples, sample_rate)
+
+
+def sound_device_available() -> bool:
+    """Whether there is somewhere to play sound: an ALSA device or a PulseAudio/PipeWire server."""
+    if os.environ.get("PULSE_SERVER"):
+        return True
+    runtime = os.environ.get("XDG_RUNTIME_DIR", f"/run/user/{os.getuid()}")
+    if Path(runtime, "pulse", "native").exists() or Path(runtime, "pipewire-0").exists():
+        return True
+    snd = Path("/dev/snd")
+    return snd.is_dir() and any(p.name.startswith("pcm") for p in snd.iterdir())
+
+
+def speak(text: str, voice: str = "en-us", speed: int = 175, pitch: int | None = None) -> None:
+    """Says ``text`` on the sound device with espeak-ng.
+
+    Raises:
+        KnowbotError: no sound device (write a file with :func:`synthesize` instead), espeak-ng
+            missing or failing, bad arguments as for :func:`synthesize`.
+    """
+    args = _espeak_args(voice, speed, pitch)
+    if not sound_device_available():
+        raise KnowbotError("no sound device (no /dev/snd PCM device, no PulseAudio or PipeWire server): "
+                           "write a WAV file instead (`knowbot say TEXT -o out.wav`)")
+    _run_espeak(args, text)
+
+
+# ---------------------------------------------------------------------------------------------------
+# Pronunciations: espeak-ng's IPA mapped to the acoustic model's ARPAbet phones
+
+ARPABET = frozenset("AA AE AH AO AW AY B CH D DH EH ER EY F G HH IH IY JH K L M N NG OW OY P R S SH T TH "
+                    "UH UW V W Y Z ZH".split())
+"""The phones of pocketsphinx's US English model (plus SIL, which words never use)."""
+
+_IPA: dict[str, str] = {
+    # vowels and diphthongs
+    "ɪ": "IH", "ᵻ": "IH", "i": "IY", "iː": "IY", "ɛ": "EH", "e": "EH", "eɪ": "EY", "æ": "AE", "a": "AE",
+    "aɪ": "AY", "aʊ": "AW", "ɑ": "AA", "ɑː": "AA", "ɒ": "AA", "ɔ": "AO", "ɔː": "AO", "ɔɪ": "OY",
+    "oʊ": "OW", "əʊ": "OW", "o": "OW", "oː": "AO", "ʊ": "UH", "u": "UW", "uː": "UW", "ʌ": "AH", "ə": "AH",
+    "ɐ": "AH", "ɚ": "ER", "ɜ": "ER", "ɜː": "ER", "ɝ": "ER", "aɪɚ": "AY ER", "aɪə": "AY ER", "aʊɚ": "AW ER",
+    "aʊə": "AW ER", "ɪɹ": "IH R", "ɪə": "IH R", "iə": "IY AH", "ɛɹ": "EH R", "ɛə": "EH R", "eə": "EH R",
+    "ʊɹ": "UH R", "ʊə": "UH R", "oːɹ": "AO R", "ɔːɹ": "AO R", "ɑːɹ": "AA R", "əl": "AH L", "ɔːl": "AO L",
+    # consonants
+    "p": "P", "b": "B", "t": "T", "d": "D", "k": "K", "ɡ": "G", "g": "G", "f": "F", "v": "V", "θ": "TH",
+    "ð": "DH", "s": "S", "z": "Z", "ʃ": "SH", "ʒ": "ZH", "h": "HH", "m": "M", "n": "N", "ŋ": "NG",
+    "l": "L", "ɫ": "L", "ɹ": "R", "r": "R", "ɾ": "T", "ʔ": "T", "j": "Y", "w": "W", "ʍ": "W", "tʃ": "CH",
+    "dʒ": "JH", "x": "K", "ç": "HH", "n̩": "AH N", "l̩": "AH L", "m̩": "AH M", "ɬ": "L", "ʲ": "",
+}
+_IPA_IGNORED = "ˈˌ\u200d\u0361-‿|"  # stress, zero-width joiner, tie bars, syllable marks
+
+
+def ipa_to_arpabet(segments: Iterable[str]) -> list[str]:
+    """Maps espeak-ng's IPA phoneme segments (``espeak-ng -q --ipa --sep=_`` output split on ``_``)
+    to ARPAbet phones. \\raises KnowbotError for a segment with no mapping."""
+    phones: list[str] = []
+    for seg in segments:
+        s = "".join(ch for ch in seg if ch not in _IPA_IGNORED)
+        if not s:
+            continue
+        mapped = _IPA.get(s)
+        if mapped is None:
+            mapped = _IPA.get(s.replace("ː", ""))
+        if mapped is None:  # greedy longest match inside an unusual segment
+            out, k = [], 0
+            while k < len(s):
+                for n in range(min(4, len(s) - k), 0, -1):
+                    m = _IPA.get(s[k:k + n])
+                    if m is not None:
+                        out.append(m)
+                        k += n
+                        break
+                else:
+                    if s[k] == "ː":
+                        k += 1
+                        continue
+                    raise KnowbotError(f"no ARPAbet phone for espeak-ng's IPA {s[k]!r} (in {seg!r})",
+                                       field="phones")
+            mapped = " ".join(o for o in out if o)
+        phones += mapped.split()
+    return phones
+
+
+def pronounce(word: str, voice: str = "en-us") -> str:
+    """An ARPAbet pronunciation of ``word`` from espeak-ng's letter-to-sound rules and lexicon.
+
+    Returns:
+        space-separated phones, e.g. ``pronounce("quokka") == "K W AA K AH"``.
+
+    Raises:
+        KnowbotError: espeak-ng missing, a word that is not a single token of letters (digits,
+            apostrophes and hyphens allowed), or espeak-ng output that does not map to phones.
+    """
+    _check_word(word)
+    r = _run_espeak(["-v", voice, "-q", "--ipa", "--sep=_"], word.replace("-", " "))
+    ipa = r.stdout.decode("utf-8", "replace").split()
+    phones = ipa_to_arpabet(s for tok in ipa for s in tok.split("_"))
+    if not phones:
+        raise KnowbotError(f"espeak-ng gives no pronunciation for {word!r}", field="word")
+    return " ".join(phones)
+
+
+_WORD_RE = re.compile(r"[^\W_](?:[\w'\-.]*[^\W_])?", re.UNICODE)
+
+
+def _check_word(word: str) -> None:
+    if not isinstance(word, str) or not _WORD_RE.fullmatch(word):
+        raise KnowbotError(f"cannot add {word!r}: a word is one token of letters or digits "
+                           "(apostrophes, dots and hyphens inside allowed)", field="word")
+
+
+# ---------------------------------------------------------------------------------------------------
+# JSGF checking (pocketsphinx aborts the process on some malformed grammars, so they are checked first)
+
+_JSGF_TOKEN = re.compile(r"""
+    (?P<space>\s+)
+  | (?P<rule><[^<>\s]+>)
+  | (?P<weight>/[^/]*/)
+  | (?P<tag>\{[^}]*\})
+  | (?P<quote>"[^"]*")
+  | (?P<op>[()\[\]|*+=;])
+  | (?P<word>[^\s<>/{}"()\[\]|*+=;]+)
+""", re.VERBOSE)
+
+
+def jsgf_words(jsgf: str, name: str = "grammar") -> list[str]:
+    """Checks a JSGF grammar the way the recogniser needs it and returns its words (first use order).
+
+    Checks: a ``grammar NAME;`` header, rules ``[public] <name> = expansion;`` with balanced
+    ``()`` and ``[]``, at least one public rule, every referenced rule defined, weights ``/w/`` only
+    at the start of alternatives and on all alternatives of a choice. Imports are not supported.
+
+    Raises:
+        KnowbotError: the problem, with ``field`` = the grammar's name.
+    """
+    if not isinstance(jsgf, str) or not jsgf.strip():
+        raise KnowbotError("the grammar is empty", field=name)
+    text = re.sub(r"/\*.*?\*/", " ", jsgf, flags=re.S)
+    text = re.sub(r"//[^\n]*", " ", text)
+    text = re.sub(r"^\s*#JSGF[^;]*;", " ", text)
+    m = re.match(r"\s*grammar\s+([\w.]+)\s*;", text)
+    if not m:
+        raise KnowbotError("a JSGF grammar starts with '#JSGF V1.0;' and 'grammar NAME;'", field=name)
+    body = text[m.end():]
+    if re.search(r"(^|;)\s*import\b", body):
+        raise KnowbotError("JSGF imports are not supported: put the rules in one grammar", field=name)
+    rules: dict[str, list[tuple[str, str]]] = {}
+    public = 0
+    for raw in _split_rules(body, name):
+        mm = re.match(r"\s*(public\s+)?<([^<>\s]+)>\s*=(.*)$", raw, flags=re.S)
+        if not mm:
+            raise KnowbotError(f"not a rule definition: {raw.strip()[:60]!r}", field=name)
+        rname = mm.group(2)
+        if rname in rules:
+            raise KnowbotError(f"rule <{rname}> is defined twice", field=name)
+        rules[rname] = _tokens(mm.group(3), name, rname)
+        public += bool(mm.group(1))
+    if not public:
+        raise KnowbotError("the grammar has no public rule", field=name)
+    words: list[str] = []
+    seen: set[str] = set()
+    for rname, toks in rules.items():
+        _check_expansion(toks, name, rname)
+        for kind, val in toks:
+            if kind == "rule":
+                ref = val[1:-1].split(".")[-1]
+                if ref not in rules and ref not in ("NULL", "VOID", "GARBAGE"):
+                    raise KnowbotError(f"rule <{rname}> uses <{ref}>, which is not defined", field=name)
+            elif kind == "word" and val not in seen:
+                seen.add(val)
+                words.append(val)
+    return words
+
+
+def _split_rules(body: str, name: str) -> list[str]:
+    out, cur, depth = [], [], 0
+    for tok in _JSGF_TOKEN.finditer(body):
+        kind, val = tok.lastgroup, tok.group()
+        if kind == "op" and val == ";":
+            out.append("".join(cur))
+            cur = []
+        else:
+            cur.append(val)
+    pos = sum(len(t.group()) for t in _JSGF_TOKEN.finditer(body))
+    if pos != len(body):
+        raise KnowbotError(f"unexpected text in the grammar near {body[pos:pos + 30]!r}", field=name)
+    if "".join(cur).strip():
+        raise KnowbotError(f"the last rule does not end with ';': {''.join(cur).strip()[:60]!r}", field=name)
+    return [r for r in out if r.strip()]
+
+
+def _tokens(expansion: str, name: str, rname: str) -> list[tuple[str, str]]:
+    toks = []
+    for t in _JSGF_TOKEN.finditer(expansion):
+        kind = t.lastgroup or ""
+        if kind == "space":
+            continue
+        if kind == "quote":
+            raise KnowbotError(f"rule <{rname}>: quoted tokens are not supported ({t.group()})", field=name)
+        if kind == "op" and t.group() == "=":
+            raise KnowbotError(f"rule <{rname}>: '=' inside a rule (a missing ';' before it?)", field=name)
+        toks.append((kind, t.group()))
+    if not any(k in ("word", "rule") for k, _ in toks):
+        raise KnowbotError(f"rule <{rname}> is empty", field=name)
+    return toks
+
+
+def _check_expansion(toks: list[tuple[str, str]], name: str, rname: str) -> None:
+    # A stack of choices; each choice records, per alternative, whether it began with a weight.
+    stack: list[tuple[str, list[bool], list[bool]]] = [("", [], [False])]  # (closer, weights, empty)
+    at_start = True
+    for kind, val in toks:
+        closer, weighted, empty = stack[-1]
+        if kind == "weight":
+            if not at_start:
+                raise KnowbotError(f"rule <{rname}>: a weight {val} must begin an alternative", field=name)
+            try:
+                w = float(val[1:-1])
+            except ValueError:
+                raise KnowbotError(f"rule <{rname}>: weight {val} is not a number", field=name) from None
+            if not (w >= 0 and math.isfinite(w)):
+                raise KnowbotError(f"rule <{rname}>: weight {val} must be a non-negative number", field=name)
+            weighted.append(True)
+            at_start = False
+            continue
+        if kind == "op" and val in "([":
+            if at_start:
+                weighted.append(False)
+            empty[-1] = False
+            stack.append((")" if val == "(" else "]", [], [True]))
+            at_start = True
+            continue
+        if kind == "op" and val in ")]":
+            if closer != val:
+                raise KnowbotError(f"rule <{rname}>: unbalanced {val!r}", field=name)
+            _close_choice(weighted, empty, name, rname)
+            stack.pop()
+            at_start = False
+            continue
+        if kind == "op" and val == "|":
+            if empty[-1]:
+                raise KnowbotError(f"rule <{rname}>: an empty alternative before '|'", field=name)
+            empty.append(True)
+            at_start = True
+            continue
+        if kind == "op" and val in "*+":
+            if at_start:
+                raise KnowbotError(f"rule <{rname}>: {val!r} follows nothing", field=name)
+            continue
+        if kind in ("word", "rule"):
+            if at_start:
+                weighted.append(False)
+            empty[-1] = False
+            at_start = False
+        # tags are free
+    closer, weighted, empty = stack[-1]
+    if len(stack) != 1:
+        raise KnowbotError(f"rule <{rname}>: a '{stack[-1][0] == ')' and '(' or '['}' is not closed", field=name)
+    _close_choice(weighted, empty, name, rname)
+
+
+def _close_choice(weighted: list[bool], empty: list[bool], name: str, rname: str) -> None:
+    if empty and empty[-1] and len(empty) > 1:
+        raise KnowbotError(f"rule <{rname}>: an empty alternative after '|'", field=name)
+    if any(weighted) and not all(weighted):
+        raise KnowbotError(f"rule <{rname}>: when one alternative has a weight, all must", field=name)
+
+
+# ---------------------------------------------------------------------------------------------------
+# Endpointing
+
+
+@dataclass(frozen=True)
+class Utterance:
+    """A stretch of speech found in a longer recording: times in seconds from its start."""
+    start: float
+    end: float
+    samples: np.ndarray = field(repr=False)
+
+
+def split_utterances(audio: Audio, sample_rate: int | None = None, *, window: float = 0.3,
+                     ratio: float = 0.9, vad_mode: int = 0) -> list[Utterance]:
+    """Splits a recording into utterances with pocketsphinx's voice-activity endpointer.
+
+    Args:
+        audio: as for :func:`load_audio`.
+        window: seconds of audio over which speech/non-speech is decided (0.3).
+        ratio: fraction of the window that must be speech (or silence) to switch (0.9).
+        vad_mode: 0 (loose) .. 3 (strict) voice-activity detection.
+
+    Returns:
+        the utterances in order (none for silence).
+    """
+    x = load_audio(audio, sample_rate)
+    return list(_endpoint_blocks([x], window=window, ratio=ratio, vad_mode=vad_mode))
+
+
+def _speech_seconds(x: np.ndarray) -> float:
+    """Seconds of voiced frames by pocketsphinx's VAD (loose)."""
+    from pocketsphinx import Vad
+
+    vad = Vad(Vad.LOOSE, SAMPLE_RATE)
+    n = vad.frame_bytes // 2
+    voiced = sum(vad.is_speech(x[i:i + n].tobytes()) for i in range(0, len(x) - n + 1, n))
+    return voiced * n / SAMPLE_RATE
+
+
+# ---------------------------------------------------------------------------------------------------
+# Recognition
+
+
+@dataclass(frozen=True)
+class Word:
+    """A recognised word: times in seconds from the start of the utterance, and its acoustic score
+    per frame against the phone loop over the same frames (0 = as good as unconstrained phones)."""
+    text: str
+    start: float
+    end: float
+    score: float
+
+
+@dataclass(frozen=True)
+class Recognition:
+    """The outcome of recognising one utterance.
+
+    Attributes:
+        text: the best sentence of the grammar ("" when nothing was decoded).
+        confidence: 0..1, how well the grammar's sentence explains the audio against unconstrained
+            phones; below the recogniser's threshold the utterance is rejected.
+        rejected: True when the text is not to be acted on; ``reason`` says why.
+        words: the words with their times.
+        seconds: the duration of the utterance's audio.
+        reason: why it was rejected (None when accepted).
+        grammar: the grammar (search) used.
+        start: where the utterance starts in a longer recording (seconds), 0 for a single one.
+        decode_seconds: processing time (wall clock).
+        scores: the measurements behind the confidence (per-frame scores, see :meth:`Recognizer.margin`).
+    """
+    text: str
+    confidence: float
+    rejected: bool
+    words: tuple[Word, ...]
+    seconds: float
+    reason: str | None = None
+    grammar: str = ""
+    start: float = 0.0
+    decode_seconds: float = 0.0
+    scores: dict[str, float] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"text": self.text, "confidence": round(self.confidence, 4), "rejected": self.rejected,
+                "reason": self.reason, "grammar": self.grammar, "start": round(self.start, 3),
+                "seconds": round(self.seconds, 3),
+                "words": [{"text": w.text, "start": round(w.start, 3), "end": round(w.end, 3),
+                           "score": round(w.score, 2)} for w in self.words]}
+
+
+_FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
+
+# The rejection margin: a weighted sum of per-frame measurements (pocketsphinx's log-score units,
+# base 1.0001 after its 10-bit shift), measured on espeak-ng speech by ``knowbot experiments run
+# rejection`` (see README, Speech). ``score``: the grammar path's acoustic score per frame;
+# ``glob``: the grammar path minus the phone loop per frame; ``absorbed``: the fraction of frames the
+# grammar path spends in silence or fillers where the phone loop hears phones; ``words``: the mean
+# over words of (word score - phone loop over the same frames) per frame.
+MARGIN_WEIGHTS: dict[str, float] = {"score": 1.0, "glob": 1.0, "absorbed": -200.0, "words": 0.5}
+MARGIN_OFFSET = -78.0
+"""The margin at which the confidence is 0.5 (the default threshold)."""
+MARGIN_SCALE = 8.0
+"""Margin units per logit of confidence."""
+
+
+class Recognizer:
+    """Offline speech recognition on JSGF grammars with out-of-grammar rejection.
+
+    Args:
+        grammars: name -> JSGF text, added in order; the first becomes active.
+        threshold: confidence below which an utterance is rejected (0..1, default 0.5).
+        max_seconds: longest utterance decoded; a longer one is rejected (use
+            :meth:`recognize_stream` for recordings).
+        beam: pocketsphinx's HMM beam (1e-60; wider than its 1e-48 default, which loses sentences).
+        word_beam: pocketsphinx's word-exit beam (1e-40).
+        voice: the espeak-ng voice used to derive pronunciations of new words.
+        config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
+
+    Raises:
+        KnowbotError: a bad grammar, a word that cannot be pronounced, bad settings.
+    """
+
+    def __init__(self, grammars: Mapping[str, str] | None = None, *, threshold: float = 0.5,
+                 max_seconds: float = 60.0, beam: float = 1e-60, word_beam: float = 1e-40,
+                 voice: str = "en-us", **config: Any) -> None:
+        from pocketsphinx import Decoder
+
+        if not 0.0 <= threshold <= 1.0:
+            raise KnowbotError(f"threshold must be 0..1, not {threshold}", field="threshold")
+        if not max_seconds > 0:
+            raise KnowbotError(f"max_seconds must be positive, not {max_seconds}", field="max_seconds")
+        self.threshold = float(threshold)
+        self.max_seconds = float(max_seconds)
+        self.voice = voice
+        settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=True, seed=1, beam=beam,
+                        pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE)
+        settings.update(config)
+        try:
+            self._decoder = Decoder(**settings)
+            self._decoder.add_allphone_file(PHONE_LOOP)
+        except (RuntimeError, ValueError, KeyError) as e:
+            raise KnowbotError(f"pocketsphinx cannot start with these settings: {e}") from None
+        self._frate = int(self._decoder.config["frate"])
+        self._grammars: dict[str, str] = {}
+        self._active: str | None = None
+        self._added_words: dict[str, str] = {}
+        for gname, text in (grammars or {}).items():
+            self.add_grammar(gname, text)
+
+    # -- grammars -----------------------------------------------------------------------------------
+
+    @property
+    def grammars(self) -> list[str]:
+        """The grammar names, in the order added."""
+        return list(self._grammars)
+
+    @property
+    def active(self) -> str | None:
+        """The active grammar's name."""
+        return self._active
+
+    def grammar(self, name: str) -> str:
+        """The JSGF text of a grammar. \\raises KnowbotError for an unknown name."""
+        self._known(name)
+        return self._grammars[name]
+
+    def add_grammar(self, name: str, jsgf: str, *, activate: bool | None = None) -> list[str]:
+        """Adds (or replaces) a grammar from JSGF text.
+
+        Words the dictionary lacks are added with pronunciations from espeak-ng (:meth:`add_word`).
+
+        Args:
+            name: the grammar's name (letters, digits, ``_ - .``; not starting with ``_``).
+            jsgf: the JSGF text.
+            activate: make it the active grammar (default: when it is the first, or replaces the
+                active one).
+
+        Returns:
+            the words that were added to the dictionary for it.
+
+        Raises:
+            KnowbotError: a bad name, a malformed grammar, a word that cannot be pronounced.
+        """
+        if not isinstance(name, str) or not re.fullmatch(r"[A-Za-z0-9][\w.\-]*", name):
+            raise KnowbotError(f"bad grammar name {name!r}: letters, digits, '_', '-', '.', not starting "
+                               "with '_'", field="grammar")
+        words = jsgf_words(jsgf, name)
+        missing = [w for w in words if self._decoder.lookup_word(w) is None]
+        added = []
+        for w in missing:
+            try:
+                self.add_word(w)
+            except KnowbotError as e:
+                raise KnowbotError(f"grammar {name!r} uses the word {w!r}, which has no pronunciation: "
+                                   f"{e.problem}; add it with add_word(word, phones)", field=name) from None
+            added.append(w)
+        try:
+            self._decoder.add_jsgf_string(name, jsgf)
+        except (ValueError, RuntimeError) as e:
+            raise KnowbotError(f"pocketsphinx rejects the grammar: {e}", field=name) from None
+        self._grammars[name] = jsgf
+        if activate or (activate is None and (self._active is None or self._active == name)):
+            self.activate(name)
+        return added
+
+    def activate(self, name: str) -> None:
+        """Makes ``name`` the grammar used by the next utterances. \\raises KnowbotError if unknown."""
+        self._known(name)
+        self._decoder.activate_search(name)
+        self._active = name
+
+    def remove_grammar(self, name: str) -> None:
+        """Removes a grammar (the active one too: then no grammar is active)."""
+        self._known(name)
+        self._decoder.remove_search(name)
+        del self._grammars[name]
+        if self._active == name:
+            self._active = None
+
+    def _known(self, name: str) -> None:
+        if name not in self._grammars:
+            known = ", ".join(self._grammars) or "none yet"
+            raise KnowbotError(f"no grammar {name!r} (known: {known})", field="grammar")
+
+    # -- words --------------------------------------------------------------------------------------
+
+    def pronunciation(self, word: str) -> str | None:
+        """The word's phones in the dictionary, or None."""
+        return self._decoder.lookup_word(word)
+
+    def add_word(self, word: str, phones: str | None = None) -> str:
+        """Adds a word to the dictionary, so grammars added afterwards can use it.
+
+        Args:
+            word: one token (as it appears in the grammar).
+            phones: ARPAbet phones (``"K W AA K AH"``); derived when omitted: the lower-case
+                word's dictionary entry, or espeak-ng's pronunciation mapped to ARPAbet.
+
+        Returns:
+            the phones used.
+
+        Raises:
+            KnowbotError: a word that is not one token, phones outside the model's set, no
+                pronunciation to be had (espeak-ng missing and no phones given).
+        """
+        _check_word(word)
+        if phones is None:
+            known = self._decoder.lookup_word(word)
+            if known is not None:
+                return known
+            phones = self._decoder.lookup_word(word.lower()) or pronounce(word, self.voice)
+        plist = phones.split() if isinstance(phones, str) else []
+        bad = [p for p in plist if p not in ARPABET]
+        if not plist or bad:
+            raise KnowbotError(f"cannot add {word!r}: phones must be ARPAbet ({' '.join(sorted(ARPABET))})"
+                               + (f"; not {' '.join(bad)}" if bad else "; none given"), field="phones")
+        try:
+            self._decoder.add_word(word, " ".join(plist), True)
+        except RuntimeError as e:
+            raise KnowbotError(f"pocketsphinx cannot add {word!r} /{' '.join(plist)}/: {e}", field="word") from None
+        self._added_words[word] = " ".join(plist)
+        return " ".join(plist)
+
+    @property
+    def added_words(self) -> dict[str, str]:
+        """Words added at run time, with their phones."""
+        return dict(self._added_words)
+
+    # -- recognition --------------------------------------------------------------------------------
+
+    def recognize(self, audio: Audio, *, grammar: str | None = None, sample_rate: int | None = None,
+                  start: float = 0.0) -> Recognition:
+        """Recognises one utterance.
+
+        Args:
+            audio: a WAV path, WAV bytes or samples (see :func:`load_audio`).
+            grammar: the grammar to use for this utterance (default: the active one; this does not
+                change the active grammar).
+            sample_rate: the rate of a numpy array (default 16000).
+            start: reported as the utterance's start (for utterances cut from a recording).
+
+        Returns:
+            a :class:`Recognition`; empty, silent, too long and out-of-grammar audio come back
+            ``rejected`` with a ``reason``.
+
+        Raises:
+            KnowbotError: unreadable audio (see :func:`load_audio`), no grammar.
+        """
+        x = load_audio(audio, sample_rate)
+        return self._recognize(x, grammar, start)
+
+    def recognize_stream(self, audio: Audio | Iterable[np.ndarray], *, grammar: str | None = None,
+                         sample_rate: int | None = None, window: float = 0.3, ratio: float = 0.9,
+                         vad_mode: int = 0) -> Iterator[Recognition]:
+        """Splits a recording or a stream into utterances (:func:`split_utterances`) and recognises
+        each, yielding as each utterance ends.
+
+        Args:
+            audio: as for :meth:`recognize`, or an iterable of int16 16 kHz blocks (a live stream).
+            grammar: the grammar for all the utterances (default: the active one at each).
+            window, ratio, vad_mode: the endpointer's settings.
+        """
+        if isinstance(audio, (str, os.PathLike, bytes, bytearray, np.ndarray)):
+            blocks: Iterable[np.ndarray] = [load_audio(audio, sample_rate)]
+        else:
+            blocks = (_block(b) for b in audio)
+        for utt in _endpoint_blocks(blocks, window=window, ratio=ratio, vad_mode=vad_mode):
+            yield self._recognize(utt.samples, grammar, utt.start)
+
+    def _recognize(self, x: np.ndarray, grammar: str | None, start: float) -> Recognition:
+        t0 = time.perf_counter()
+        name = grammar if grammar is not None else self._active
+        if name is None:
+            raise KnowbotError("no grammar: add one with add_grammar(name, jsgf)", field="grammar")
+        self._known(name)
+        seconds = len(x) / SAMPLE_RATE
+
+        def reject(reason: str, text: str = "", words: tuple[Word, ...] = (), conf: float = 0.0,
+                   scores: dict[str, float] | None = None) -> Recognition:
+            return Recognition(text, conf, True, words, seconds, reason, name, start,
+                               time.perf_counter() - t0, scores or {})
+
+        if len(x) == 0:
+            return reject("empty audio (no samples)")
+        if seconds < 0.1:
+            return reject(f"too short ({seconds * 1000:.0f} ms) to hold a word")
+        if seconds > self.max_seconds:
+            return reject(f"too long ({seconds:.0f} s > {self.max_seconds:.0f} s) for one utterance: "
+                          "split the recording (recognize_stream, `knowbot listen --stream`)")
+        if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
+            return reject("no speech (silence)")
+        hyp, nfr, segs = self._decode(x, name)
+        if hyp is None:
+            return reject("out of grammar: no sentence of the grammar fits the audio")
+        words = tuple(Word(_strip_alt(w), s / self._frate, (e + 1) / self._frate, 0.0)
+                      for w, s, e, _ in segs if not _FILLER.match(w))
+        if not words:
+            return reject("no speech: the grammar path is all silence")
+        _, _, phone_segs = self._decode(x, PHONE_LOOP)
+        if self._active is not None:
+            self._decoder.activate_search(self._active)
+        scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs)
+        words = tuple(Word(w.text, w.start, w.end, round(s, 2)) for w, s in zip(words, word_scores))
+        conf = self.confidence(scores)
+        if conf < self.threshold:
+            return reject(f"out of grammar: confidence {conf:.2f} < {self.threshold:.2f}", hyp[0], words, conf,
+                          scores)
+        return Recognition(hyp[0], conf, False, words, seconds, None, name, start, time.perf_counter() - t0,
+                           scores)
+
+    def _decode(self, x: np.ndarray, search: str) -> tuple[tuple[str, float] | None, int, list]:
+        d = self._decoder
+        d.activate_search(search)
+        d.start_utt()
+        d.process_raw(x.tobytes(), False, True)
+        d.end_utt()
+        h = d.hyp()
+        nfr = d.n_frames()
+        if h is None or not h.hypstr and search != PHONE_LOOP:
+            return None, nfr, []
+        lm = d.get_logmath()
+        score = lm.log(h.score) if h.score > 0 else -(2 ** 31)
+        segs = [(s.word, s.start_frame, s.end_frame, lm.log(s.ascore) if s.ascore > 0 else -(2 ** 31))
+                for s in d.seg()]
+        return (h.hypstr, float(score)), nfr, segs
+
+    @staticmethod
+    def margin(scores: Mapping[str, float]) -> float:
+        """The rejection margin: ``MARGIN_WEIGHTS`` applied to the measurements of :func:`_measure`."""
+        return float(sum(MARGIN_WEIGHTS[k] * scores[k] for k in MARGIN_WEIGHTS))
+
+    @classmethod
+    def confidence(cls, scores: Mapping[str, float]) -> float:
+        """Confidence 0..1 from the measurements: a logistic of the margin around ``MARGIN_OFFSET``."""
+        z = (cls.margin(scores) - MARGIN_OFFSET) / MARGIN_SCALE
+        return 1.0 / (1.0 + math.exp(-max(-50.0, min(50.0, z))))
+
+
+def _strip_alt(word: str) -> str:
+    return re.sub(r"\(\d+\)$", "", word)
+
+
+def _measure(score: float, nfr: int, segs: list, phone_segs: list) -> tuple[dict[str, float], list[float]]:
+    """Per-frame measurements of the grammar path against the phone loop (see ``MARGIN_WEIGHTS``)."""
+    n = max(nfr, 1)
+    phone = np.zeros(n)
+    phone_speech = np.zeros(n, bool)
+    for w, s, e, a in phone_segs:
+        if 0 <= s <= e < n:
+            phone[s:e + 1] = a / (e - s + 1)
+            phone_speech[s:e + 1] = w != "SIL"
+    total = 0.0
+    absorbed = np.zeros(n, bool)
+    word_scores: list[float] = []
+    for w, s, e, a in segs:
+        if w == "(NULL)" or not 0 <= s <= e < n:
+            continue
+        total += a
+        if _FILLER.match(w):
+            absorbed[s:e + 1] = True
+        else:
+            word_scores.append((a - phone[s:e + 1].sum()) / (e - s + 1))
+    absorbed &= phone_speech
+    scores = {"score": score / n, "glob": (total - phone.sum()) / n, "absorbed": float(absorbed.sum()) / n,
+              "words": float(np.mean(word_scores)) if word_scores else 0.0}
+    return scores, word_scores
+
+
+def _block(b: Any) -> np.ndarray:
+    a = np.asarray(b)
+    if a.ndim != 1 or a.dtype != np.int16:
+        raise KnowbotError(f"stream blocks must be 1-D int16 arrays at 16 kHz, not {a.dtype} {a.shape}")
+    return a
+
+
+def _endpoint_blocks(blocks: Iterable[np.ndarray], *, window: float, ratio: float,
+                     vad_mode: int) -> Iterator[Utterance]:
+    """The endpointer over a sequence of blocks: re-frames them and yields utterances as they end."""
+    from pocketsphinx import Endpointer
+
+    if not 0 <= int(vad_mode) <= 3:
+        raise KnowbotError(f"vad_mode must be 0..3, not {vad_mode}", field="vad_mode")
+    try:
+        ep = Endpointer(window=window, ratio=ratio, vad_mode=int(vad_mode), sample_rate=SAMPLE_RATE)
+    except ValueError as e:
+        raise KnowbotError(f"bad endpointer settings (window {window}, ratio {ratio}): {e}") from None
+    n = ep.frame_bytes // 2
+    pending = np.zeros(0, np.int16)
+    chunks: list[bytes] = []
+    total = 0
+    for b in blocks:
+        pending = np.concatenate([pending, b]) if len(pending) else b
+        k = 0
+        while k + n <= len(pending):
+            speech = ep.process(pending[k:k + n].tobytes())
+            k += n
+            total += n
+            if speech is not None:
+                chunks.append(speech)
+                if not ep.in_speech:
+                    yield Utterance(ep.speech_start, ep.speech_end, np.frombuffer(b"".join(chunks), np.int16).copy())
+                    chunks = []
+        pending = pending[k:]
+    speech = ep.end_stream(pending.tobytes()) if ep.in_speech else None
+    total += len(pending)
+    if speech is not None:
+        chunks.append(speech)
+    if chunks:
+        yield Utterance(ep.speech_start, total / SAMPLE_RATE, np.frombuffer(b"".join(chunks), np.int16).copy())
