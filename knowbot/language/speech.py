@@ -646,6 +646,35 @@ MARGIN_SCALE = 8.0
 """Margin units per logit of confidence."""
 
 
+NOISE_FLOOR = 30.0
+"""RMS (int16 units, -61 dBFS) of a fixed Gaussian noise floor added to the audio before decoding.
+The acoustic model was trained on microphone recordings, which are never silent: stretches of digital
+silence (synthetic speech, edited files) before or after an utterance make it lose words (on espeak-ng
+commands with 0.25 s of silence around them, 29 of 40 right without the floor, 39 of 40 with it)."""
+
+
+def _trim(x: np.ndarray, margin: float) -> tuple[np.ndarray, float]:
+    """Cuts the audio to its loud frames (:func:`_loud_frames`) with ``margin`` seconds either side,
+    so that the decoder sees the same amount of silence around an utterance whatever the input has
+    (batch cepstral normalisation and the scores depend on it). Returns the cut and its start (s)."""
+    hop = SAMPLE_RATE // 100
+    loud = np.flatnonzero(_loud_frames(x, len(x) // hop + 1))
+    if len(loud) == 0:
+        return x, 0.0
+    m = int(margin * SAMPLE_RATE)
+    a = max(0, int(loud[0]) * hop - m)
+    b = min(len(x), int(loud[-1]) * hop + 400 + m)
+    return x[a:b], a / SAMPLE_RATE
+
+
+def _with_noise_floor(x: np.ndarray, rms: float) -> np.ndarray:
+    if rms <= 0:
+        return x
+    rng = np.random.default_rng(12345)  # the same floor for the same input: results are reproducible
+    y = x.astype(np.float64) + rng.standard_normal(len(x)) * rms
+    return np.clip(np.round(y), -32768, 32767).astype(np.int16)
+
+
 class Recognizer:
     """Offline speech recognition on JSGF grammars with out-of-grammar rejection.
 
@@ -656,6 +685,10 @@ class Recognizer:
             :meth:`recognize_stream` for recordings).
         beam: pocketsphinx's HMM beam (1e-60; wider than its 1e-48 default, which loses sentences).
         word_beam: pocketsphinx's word-exit beam (1e-40).
+        noise_floor: RMS of the Gaussian noise added before decoding (int16 units, default
+            ``NOISE_FLOOR``; 0 for none).
+        margin_seconds: silence kept before the first and after the last loud frame (0.25 s);
+            the rest is cut before decoding.
         voice: the espeak-ng voice used to derive pronunciations of new words.
         config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
 
@@ -665,7 +698,8 @@ class Recognizer:
 
     def __init__(self, grammars: Mapping[str, str] | None = None, *, threshold: float = 0.5,
                  max_seconds: float = 60.0, beam: float = 1e-60, word_beam: float = 1e-40,
-                 voice: str = "en-us", **config: Any) -> None:
+                 noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
+                 **config: Any) -> None:
         from pocketsphinx import Decoder
 
         if not 0.0 <= threshold <= 1.0:
@@ -675,7 +709,13 @@ class Recognizer:
         self.threshold = float(threshold)
         self.max_seconds = float(max_seconds)
         self.voice = voice
-        settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=True, seed=1, beam=beam,
+        if not noise_floor >= 0:
+            raise KnowbotError(f"noise_floor must be >= 0, not {noise_floor}", field="noise_floor")
+        self.noise_floor = float(noise_floor)
+        if not 0.05 <= margin_seconds <= 5.0:
+            raise KnowbotError(f"margin_seconds must be 0.05..5, not {margin_seconds}", field="margin_seconds")
+        self.margin_seconds = float(margin_seconds)
+        settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=False, beam=beam,
                         pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE)
         settings.update(config)
         try:
@@ -685,6 +725,7 @@ class Recognizer:
             raise KnowbotError(f"pocketsphinx cannot start with these settings: {e}") from None
         self._frate = int(self._decoder.config["frate"])
         self._grammars: dict[str, str] = {}
+        self._fsgs: dict[str, Any] = {}
         self._active: str | None = None
         self._added_words: dict[str, str] = {}
         for gname, text in (grammars or {}).items():
@@ -742,9 +783,21 @@ class Recognizer:
         except (ValueError, RuntimeError) as e:
             raise KnowbotError(f"pocketsphinx rejects the grammar: {e}", field=name) from None
         self._grammars[name] = jsgf
+        self._fsgs.pop(name, None)
         if activate or (activate is None and (self._active is None or self._active == name)):
             self.activate(name)
         return added
+
+    def accepts(self, sentence: str, grammar: str | None = None) -> bool:
+        """Whether the grammar (default the active one) generates ``sentence`` (words split on
+        spaces, as spoken)."""
+        name = grammar if grammar is not None else self._active
+        if name is None:
+            raise KnowbotError("no grammar: add one with add_grammar(name, jsgf)", field="grammar")
+        self._known(name)
+        if name not in self._fsgs:
+            self._fsgs[name] = self._decoder.parse_jsgf(self._grammars[name])
+        return bool(self._fsgs[name].accept(" ".join(sentence.split())))
 
     def activate(self, name: str) -> None:
         """Makes ``name`` the grammar used by the next utterances. \\raises KnowbotError if unknown."""
@@ -757,6 +810,7 @@ class Recognizer:
         self._known(name)
         self._decoder.remove_search(name)
         del self._grammars[name]
+        self._fsgs.pop(name, None)
         if self._active == name:
             self._active = None
 
@@ -872,17 +926,19 @@ class Recognizer:
                           "split the recording (recognize_stream, `knowbot listen --stream`)")
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
+        x = _with_noise_floor(x, self.noise_floor)
+        x, offset = _trim(x, self.margin_seconds)
         hyp, nfr, segs = self._decode(x, name)
         if hyp is None:
             return reject("out of grammar: no sentence of the grammar fits the audio")
-        words = tuple(Word(_strip_alt(w), s / self._frate, (e + 1) / self._frate, 0.0)
+        words = tuple(Word(_strip_alt(w), offset + s / self._frate, offset + (e + 1) / self._frate, 0.0)
                       for w, s, e, _ in segs if not _FILLER.match(w))
         if not words:
             return reject("no speech: the grammar path is all silence")
         _, _, phone_segs = self._decode(x, PHONE_LOOP)
         if self._active is not None:
             self._decoder.activate_search(self._active)
-        scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs)
+        scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs, _loud_frames(x, nfr))
         words = tuple(Word(w.text, w.start, w.end, round(s, 2)) for w, s in zip(words, word_scores))
         conf = self.confidence(scores)
         if conf < self.threshold:
@@ -923,28 +979,48 @@ def _strip_alt(word: str) -> str:
     return re.sub(r"\(\d+\)$", "", word)
 
 
-def _measure(score: float, nfr: int, segs: list, phone_segs: list) -> tuple[dict[str, float], list[float]]:
-    """Per-frame measurements of the grammar path against the phone loop (see ``MARGIN_WEIGHTS``)."""
+def _loud_frames(x: np.ndarray, n: int) -> np.ndarray:
+    """Which of the decoder's ``n`` frames (10 ms hop, 25 ms window) hold speech by energy: 6 dB over
+    the noise (the 10th percentile of frame powers) and within 40 dB of the loudest frames."""
+    hop, win = SAMPLE_RATE // 100, 400
+    f = x.astype(np.float64)
+    power = np.array([np.mean(f[k * hop:k * hop + win] ** 2) if k * hop < len(f) else 0.0 for k in range(n)])
+    if not power.any():
+        return np.zeros(n, bool)
+    floor = np.percentile(power, 10)
+    return (power > 4.0 * floor) & (power > np.percentile(power, 95) * 1e-4)
+
+
+def _measure(score: float, nfr: int, segs: list, phone_segs: list,
+             loud: np.ndarray) -> tuple[dict[str, float], list[float]]:
+    """Per-frame measurements of the grammar path against the phone loop (see ``MARGIN_WEIGHTS``),
+    over the speech region: from the first loud frame to the last (:func:`_loud_frames`), so that
+    silence before and after the utterance (however much the endpointer or the file leaves) does
+    not dilute them."""
     n = max(nfr, 1)
     phone = np.zeros(n)
-    phone_speech = np.zeros(n, bool)
     for w, s, e, a in phone_segs:
         if 0 <= s <= e < n:
             phone[s:e + 1] = a / (e - s + 1)
-            phone_speech[s:e + 1] = w != "SIL"
-    total = 0.0
+    phone_speech = loud[:n] if len(loud) >= n else np.concatenate([loud, np.zeros(n - len(loud), bool)])
+    grammar = np.zeros(n)
     absorbed = np.zeros(n, bool)
-    word_scores: list[float] = []
+    spans: list[tuple[int, int, float]] = []
     for w, s, e, a in segs:
         if w == "(NULL)" or not 0 <= s <= e < n:
             continue
-        total += a
+        grammar[s:e + 1] = a / (e - s + 1)
         if _FILLER.match(w):
             absorbed[s:e + 1] = True
         else:
-            word_scores.append((a - phone[s:e + 1].sum()) / (e - s + 1))
+            spans.append((s, e, a))
     absorbed &= phone_speech
-    scores = {"score": score / n, "glob": (total - phone.sum()) / n, "absorbed": float(absorbed.sum()) / n,
+    voiced = np.flatnonzero(phone_speech)
+    lo, hi = (int(voiced[0]), int(voiced[-1]) + 1) if len(voiced) else (0, n)
+    m = hi - lo
+    word_scores = [(a - phone[s:e + 1].sum()) / (e - s + 1) for s, e, a in spans]
+    scores = {"score": float(grammar[lo:hi].sum()) / m, "glob": float((grammar[lo:hi] - phone[lo:hi]).sum()) / m,
+              "absorbed": float(absorbed[lo:hi].sum()) / m,
               "words": float(np.mean(word_scores)) if word_scores else 0.0}
     return scores, word_scores
 

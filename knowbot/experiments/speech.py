@@ -1,0 +1,321 @@
+"""Speech experiments: out-of-grammar rejection (``rejection``), and the speech half of Table 3.5
+(:func:`speech_run`, :func:`wer`): commands synthesised by espeak-ng in two voices, clean and with
+noise, recognised by pocketsphinx on a JSGF grammar.
+
+All the speech is synthetic (espeak-ng); no recordings of people are used, so the figures say how the
+recogniser does on clear synthetic voices, not on people in a noisy room.
+"""
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Iterable, NamedTuple, Sequence
+
+import numpy as np
+import yaml
+
+from knowbot.errors import KnowbotError
+from knowbot.experiments import ExperimentResult, register
+from knowbot.progress import Progress
+
+DATA = Path(__file__).parent / "data" / "speech_rejection.yaml"
+VOICES = ("en-us", "en-gb")
+"""Two clearly different espeak-ng voices: American and British English (different vowels, rhythm)."""
+PAD_SECONDS = 0.25
+"""Silence (or noise) before and after each synthesised utterance, as a person pauses around a command."""
+
+
+class SpeechTrial(NamedTuple):
+    """One synthesised utterance recognised: what :func:`speech_run` returns per utterance."""
+    reference: str
+    voice: str
+    noise_db: float | None
+    hypothesis: str
+    confidence: float
+    rejected: bool
+
+
+# ---------------------------------------------------------------------------------------------------
+# Noise
+
+
+def speech_level(x: np.ndarray) -> float:
+    """Mean power of the active speech: 20 ms frames within 30 dB of the loudest frame."""
+    f = x.astype(np.float64)
+    n = 320
+    k = len(f) // n
+    if k == 0:
+        return float(np.mean(f ** 2)) if len(f) else 0.0
+    p = (f[:k * n].reshape(k, n) ** 2).mean(axis=1)
+    active = p[p >= p.max() * 1e-3]
+    return float(active.mean()) if len(active) else 0.0
+
+
+def add_noise(x: np.ndarray, snr_db: float, *, kind: str = "white", seed: int = 0,
+              babble: np.ndarray | None = None) -> np.ndarray:
+    """Adds noise at ``snr_db`` (speech level over noise power) to int16 samples.
+
+    Args:
+        kind: ``"white"`` (Gaussian) or ``"babble"`` (other voices talking; pass ``babble`` samples
+            or they are made by :func:`babble_noise`).
+        seed: the noise's random seed.
+    """
+    rng = np.random.default_rng(seed)
+    if kind == "white":
+        noise = rng.standard_normal(len(x))
+    elif kind == "babble":
+        b = babble if babble is not None else babble_noise()
+        start = int(rng.integers(0, max(1, len(b) - len(x))))
+        noise = np.resize(b[start:].astype(np.float64), len(x))
+    else:
+        raise KnowbotError(f"noise kind must be 'white' or 'babble', not {kind!r}", field="noise")
+    ps, pn = speech_level(x), float(np.mean(noise ** 2)) or 1.0
+    noise *= np.sqrt(ps / (pn * 10.0 ** (snr_db / 10.0)))
+    return np.clip(np.round(x.astype(np.float64) + noise), -32768, 32767).astype(np.int16)
+
+
+_BABBLE = ("the meeting has been moved to thursday afternoon", "i told him to call back later",
+           "we need more paper for the printer", "have you seen the new timetable",
+           "it was raining all weekend", "she is working on the report")
+
+
+def babble_noise(seconds: float = 12.0, talkers: int = 6) -> np.ndarray:
+    """Babble: several espeak-ng voices saying unrelated sentences at once, ``seconds`` long."""
+    from knowbot.language.speech import synthesize
+
+    voices = ("en-us+m3", "en-gb+f2", "en-us+f4", "en-gb-scotland", "en-us+m7", "en-029")
+    n = int(seconds * 16000)
+    mix = np.zeros(n)
+    for k in range(talkers):
+        y = np.asarray(synthesize(" ".join(_BABBLE[k:] + _BABBLE[:k]), voice=voices[k % len(voices)]), float)
+        mix += np.resize(np.roll(y, k * 4000), n)
+    return np.clip(mix / np.sqrt(talkers), -32768, 32767).astype(np.int16)
+
+
+# ---------------------------------------------------------------------------------------------------
+# Word error rate
+
+
+def _edits(ref: Sequence[str], hyp: Sequence[str]) -> int:
+    prev = list(range(len(hyp) + 1))
+    for i, r in enumerate(ref, 1):
+        cur = [i] + [0] * len(hyp)
+        for j, h in enumerate(hyp, 1):
+            cur[j] = min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (r != h))
+        prev = cur
+    return prev[-1]
+
+
+def wer(refs: Sequence[str], hyps: Sequence[str]) -> float:
+    """Word error rate over a corpus: (substitutions + deletions + insertions) / reference words,
+    by edit distance on words (lower-cased, split on white space).
+
+    Raises:
+        KnowbotError: lists of different lengths, or no reference words.
+    """
+    if len(refs) != len(hyps):
+        raise KnowbotError(f"wer: {len(refs)} references but {len(hyps)} hypotheses")
+    errors = words = 0
+    for r, h in zip(refs, hyps):
+        rw, hw = r.lower().split(), h.lower().split()
+        errors += _edits(rw, hw)
+        words += len(rw)
+    if words == 0:
+        raise KnowbotError("wer: the references have no words")
+    return errors / words
+
+
+# ---------------------------------------------------------------------------------------------------
+# Running speech through the recogniser
+
+
+def _utterance_audio(text: str, voice: str) -> np.ndarray:
+    from knowbot.language.speech import synthesize
+
+    x = np.asarray(synthesize(text, voice=voice))
+    pad = np.zeros(int(PAD_SECONDS * 16000), np.int16)
+    return np.concatenate([pad, x, pad])
+
+
+def speech_run(utterances: Sequence[str], jsgf: str, voices: Sequence[str] = VOICES,
+               noise_db: Sequence[float | None] = (None, 10), seed: int = 0, *, noise: str = "white",
+               recognizer: Any = None, progress: str | None = "speech") -> list[SpeechTrial]:
+    """Synthesises each utterance in each voice, adds noise at each SNR, and recognises it.
+
+    Args:
+        utterances: the reference texts.
+        jsgf: the grammar to recognise with (ignored when ``recognizer`` is given).
+        voices: espeak-ng voices (default en-us and en-gb).
+        noise_db: SNRs in dB; None is clean speech.
+        seed: seeds the noise (each utterance gets its own stream from it).
+        noise: ``"white"`` or ``"babble"``.
+        recognizer: a :class:`~knowbot.language.speech.Recognizer` to use instead of a new one.
+        progress: a title for the progress display, or None.
+
+    Returns:
+        one :class:`SpeechTrial` (reference, voice, noise_db, hypothesis, confidence, rejected) per
+        utterance x voice x SNR, in that order; the hypothesis is the recogniser's text even when it
+        rejected the utterance.
+    """
+    from knowbot.language.speech import Recognizer, espeak_available
+
+    if not espeak_available():
+        raise KnowbotError("espeak-ng is not installed: `apt-get install espeak-ng`")
+    rec = recognizer if recognizer is not None else Recognizer({"commands": jsgf})
+    babble = babble_noise() if noise == "babble" and any(s is not None for s in noise_db) else None
+    out: list[SpeechTrial] = []
+    prog = Progress(progress, total=len(utterances) * len(voices)) if progress else None
+    for i, text in enumerate(utterances):
+        for v in voices:
+            clean = _utterance_audio(text, v)
+            for snr in noise_db:
+                x = clean if snr is None else add_noise(clean, float(snr), kind=noise, seed=seed * 100003 + i,
+                                                        babble=babble)
+                r = rec.recognize(x)
+                out.append(SpeechTrial(text, v, snr, r.text, r.confidence, r.rejected))
+            if prog:
+                prog.step(f"{v}: {text}")
+    return out
+
+
+# ---------------------------------------------------------------------------------------------------
+# The rejection experiment
+
+
+@dataclass
+class _Case:
+    text: str
+    group: str          # "in grammar" or an out-of-grammar category
+    voice: str
+    noise_db: float | None
+    recognition: Any
+
+
+def load_sentences(path: Path = DATA) -> dict[str, Any]:
+    """The experiment's sentences and fallback grammar (``knowbot/experiments/data/speech_rejection.yaml``)."""
+    with open(path, encoding="utf-8") as fh:
+        return yaml.safe_load(fh)
+
+
+def command_grammar() -> tuple[str, str]:
+    """The grammar to test: the language package's command grammar when it is there, else the
+    small grammar of the data file. Returns (JSGF text, where it came from)."""
+    try:
+        from knowbot.language.jsgf import command_grammar as lead_grammar  # type: ignore[attr-defined]
+    except ImportError:
+        return load_sentences()["grammar"], "the small grammar of knowbot/experiments/data/speech_rejection.yaml"
+    return lead_grammar(), "knowbot.language.jsgf.command_grammar()"
+
+
+def run_cases(rec: Any, sentences: dict[str, Any], part: str, voices: Sequence[str],
+              noise_db: Sequence[float | None], seed: int = 0, progress: str | None = None) -> tuple[list[_Case], dict]:
+    """Recognises the in-grammar and out-of-grammar sentences of ``part`` (``dev`` or ``test``)
+    that the recogniser's active grammar does (resp. does not) accept."""
+    groups: list[tuple[str, str]] = []
+    dropped = {"in grammar, not accepted": [], "out of grammar, accepted": []}
+    for s in sentences[part]["in_grammar"]:
+        (groups.append((s, "in grammar")) if rec.accepts(s) else dropped["in grammar, not accepted"].append(s))
+    oog = sentences[part]["out_of_grammar"]
+    for cat, items in (oog.items() if isinstance(oog, dict) else [("out of grammar", oog)]):
+        for s in items:
+            (dropped["out of grammar, accepted"].append(s) if rec.accepts(s) else groups.append((s, cat)))
+    cases: list[_Case] = []
+    prog = Progress(progress, total=len(groups)) if progress else None
+    for i, (s, g) in enumerate(groups):
+        for v in voices:
+            clean = _utterance_audio(s, v)
+            for snr in noise_db:
+                x = clean if snr is None else add_noise(clean, float(snr), seed=seed * 100003 + i)
+                cases.append(_Case(s, g, v, snr, rec.recognize(x)))
+        if prog:
+            prog.step(s)
+    return cases, dropped
+
+
+def _pct(k: int, n: int) -> float | None:
+    return None if n == 0 else round(100.0 * k / n, 1)
+
+
+def oracle_threshold(cases: Iterable[_Case], max_false_rejection: float = 0.05) -> tuple[float | None, float | None]:
+    """The margin threshold that rejects at most ``max_false_rejection`` of the in-grammar cases,
+    and the % of out-of-grammar cases it rejects (cases rejected before the margin count as rejected)."""
+    from knowbot.language.speech import Recognizer
+
+    cs = list(cases)
+    ig = sorted(Recognizer.margin(c.recognition.scores) if c.recognition.scores else -1e9
+                for c in cs if c.group == "in grammar")
+    og = [Recognizer.margin(c.recognition.scores) if c.recognition.scores else -1e9
+          for c in cs if c.group != "in grammar"]
+    if not ig or not og:
+        return None, None
+    k = int(max_false_rejection * len(ig))
+    thr = ig[k]
+    return round(thr, 2), _pct(sum(m < thr for m in og), len(og))
+
+
+@register("rejection", "Out-of-grammar rejection on espeak-ng speech: OOG rejected vs in-grammar wrongly rejected")
+def rejection(data: Path, out: Path | None) -> ExperimentResult:
+    from knowbot.language.speech import MARGIN_OFFSET, Recognizer, espeak_available
+
+    if not espeak_available():
+        raise KnowbotError("the rejection experiment needs espeak-ng: `apt-get install espeak-ng`")
+    sentences = load_sentences()
+    jsgf, source = command_grammar()
+    rec = Recognizer({"commands": jsgf})
+    t0 = time.process_time()
+    cases, dropped = run_cases(rec, sentences, "test", VOICES, (None, 10), progress="rejection")
+    cpu = time.process_time() - t0
+    audio = sum(c.recognition.seconds for c in cases)
+    rows: list[dict[str, Any]] = []
+    groups = ["in grammar"] + sorted({c.group for c in cases if c.group != "in grammar"})
+    for snr in (None, 10):
+        for g in groups:
+            for v in VOICES:
+                cs = [c for c in cases if c.group == g and c.voice == v and c.noise_db == snr]
+                if not cs:
+                    continue
+                rej = sum(c.recognition.rejected for c in cs)
+                row = {"noise": "clean" if snr is None else f"white {snr} dB", "set": g, "voice": v,
+                       "utterances": len(cs), "rejected %": _pct(rej, len(cs))}
+                if g == "in grammar":
+                    row["correct %"] = _pct(sum(c.recognition.text == c.text and not c.recognition.rejected
+                                                for c in cs), len(cs))
+                rows.append(row)
+    summary: dict[str, Any] = {"grammar": source}
+    for snr in (None, 10):
+        tag = "clean" if snr is None else f"{snr} dB"
+        cs = [c for c in cases if c.noise_db == snr]
+        ig = [c for c in cs if c.group == "in grammar"]
+        og = [c for c in cs if c.group != "in grammar"]
+        summary[f"OOG rejected % ({tag})"] = _pct(sum(c.recognition.rejected for c in og), len(og))
+        summary[f"in-grammar wrongly rejected % ({tag})"] = _pct(sum(c.recognition.rejected for c in ig), len(ig))
+        summary[f"in-grammar WER ({tag})"] = round(wer([c.text for c in ig], [c.recognition.text for c in ig]), 4)
+        thr, oog_at = oracle_threshold(cs)
+        summary[f"oracle margin threshold ({tag}; 5 % in-grammar rejected)"] = thr
+        summary[f"OOG rejected % at the oracle threshold ({tag})"] = oog_at
+    clean_oog = summary["OOG rejected % (clean)"] or 0.0
+    clean_ig = summary["in-grammar wrongly rejected % (clean)"]
+    summary["target"] = ">= 90 % OOG rejected, <= 5 % in-grammar rejected (clean)"
+    summary["target met"] = bool(clean_oog >= 90.0 and clean_ig is not None and clean_ig <= 5.0)
+    summary["margin offset (shipped)"] = MARGIN_OFFSET
+    summary["recognition CPU x real time (both passes)"] = round(cpu / audio, 4) if audio else None
+    notes = [f"{len(cases)} recognitions of held-out sentences (the 'test' part of speech_rejection.yaml); the "
+             "margin's weights and offset were chosen on the separate 'dev' part",
+             "speech is espeak-ng's, voices en-us and en-gb, padded with 0.25 s of silence; noisy rows add white "
+             "noise at 10 dB SNR (speech level over noise power)"]
+    for k, v in dropped.items():
+        if v:
+            notes.append(f"left out ({k} by this grammar): " + "; ".join(v))
+    result = ExperimentResult("rejection", "Out-of-grammar rejection (espeak-ng speech, pocketsphinx JSGF + phone loop)",
+                              ["noise", "set", "voice", "utterances", "rejected %", "correct %"], rows, summary,
+                              reference="issue 5 targets: >= 90 % of out-of-grammar utterances rejected with <= 5 % "
+                                        "of in-grammar ones rejected (the thesis reports no rejection figure)",
+                              notes=notes)
+    if out is not None:
+        import json
+
+        (out / "rejection_cases.json").write_text(json.dumps(
+            [{"text": c.text, "set": c.group, "voice": c.voice, "noise_db": c.noise_db,
+              **c.recognition.to_dict(), "scores": c.recognition.scores} for c in cases], indent=1))
+    return result
