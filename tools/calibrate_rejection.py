@@ -19,7 +19,7 @@ import numpy as np
 from knowbot.experiments.speech import VOICES, command_grammar, load_sentences, run_cases
 from knowbot.language.speech import Recognizer
 
-KEYS = ("score", "glob", "absorbed", "words")
+KEYS = ("score", "glob", "absorbed", "words", "worst")
 
 
 def main() -> int:
@@ -40,7 +40,7 @@ def main() -> int:
     ig = [f for i, f in feats if i]
     og = [f for i, f in feats if not i]
     best = None
-    for w in itertools.product((0.0, 0.5, 1.0), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5)):
+    for w in itertools.product((0.0, 0.5, 1.0), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5), (0.0, 0.1, 0.25, 0.5)):
         if not any(w):
             continue
         m_ig = sorted(np.dot(w, f) if f else -1e9 for f in ig)

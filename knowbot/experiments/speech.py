@@ -297,7 +297,7 @@ def rejection(data: Path, out: Path | None) -> ExperimentResult:
     clean_oog = summary["OOG rejected % (clean)"] or 0.0
     clean_ig = summary["in-grammar wrongly rejected % (clean)"]
     summary["target"] = ">= 90 % OOG rejected, <= 5 % in-grammar rejected (clean)"
-    summary["target met"] = bool(clean_oog >= 90.0 and clean_ig is not None and clean_ig <= 5.0)
+    summary["target met"] = "yes" if clean_oog >= 90.0 and clean_ig is not None and clean_ig <= 5.0 else "no"
     summary["margin offset (shipped)"] = MARGIN_OFFSET
     summary["recognition CPU x real time (both passes)"] = round(cpu / audio, 4) if audio else None
     notes = [f"{len(cases)} recognitions of held-out sentences (the 'test' part of speech_rejection.yaml); the "

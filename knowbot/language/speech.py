@@ -638,11 +638,12 @@ _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 # rejection`` (see README, Speech). ``score``: the grammar path's acoustic score per frame;
 # ``glob``: the grammar path minus the phone loop per frame; ``absorbed``: the fraction of frames the
 # grammar path spends in silence or fillers where the phone loop hears phones; ``words``: the mean
-# over words of (word score - phone loop over the same frames) per frame.
-MARGIN_WEIGHTS: dict[str, float] = {"score": 1.0, "glob": 1.0, "absorbed": -200.0, "words": 0.5}
-MARGIN_OFFSET = -78.0
+# over words of (word score - phone loop over the same frames) per frame; ``worst``: the lowest of
+# those among words of 80 ms or more.
+MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -50.0, "words": 0.25, "worst": 0.1}
+MARGIN_OFFSET = -13.0
 """The margin at which the confidence is 0.5 (the default threshold)."""
-MARGIN_SCALE = 8.0
+MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""
 
 
@@ -1019,9 +1020,11 @@ def _measure(score: float, nfr: int, segs: list, phone_segs: list,
     lo, hi = (int(voiced[0]), int(voiced[-1]) + 1) if len(voiced) else (0, n)
     m = hi - lo
     word_scores = [(a - phone[s:e + 1].sum()) / (e - s + 1) for s, e, a in spans]
+    long_words = [w for w, (s, e, _) in zip(word_scores, spans) if e - s + 1 >= 8] or word_scores
     scores = {"score": float(grammar[lo:hi].sum()) / m, "glob": float((grammar[lo:hi] - phone[lo:hi]).sum()) / m,
               "absorbed": float(absorbed[lo:hi].sum()) / m,
-              "words": float(np.mean(word_scores)) if word_scores else 0.0}
+              "words": float(np.mean(word_scores)) if word_scores else 0.0,
+              "worst": float(min(long_words)) if long_words else 0.0}
     return scores, word_scores
 
 

@@ -52,6 +52,16 @@ dev:
     - robot find the book
     - walk to the door
     - move to the socket
+    - walk to the kitchen
+    - go to the bathroom please
+    - robot bring the bottle to me
+    - please search for the door
+    - could you turn left
+    - it is right please
+    - this is the window
+    - here is the corridor
+    - move to the chair
+    - find the socket please
   out_of_grammar:
    mixed:
     - what is the weather like today
@@ -84,6 +94,27 @@ dev:
     - order a pizza with mushrooms
     - let us play chess
     - close the curtains in the bedroom
+   near misses:
+    - go to the cellar
+    - walk to the balcony
+    - move to the elevator
+    - bring the laptop to the kitchen
+    - take the plate to the office
+    - find the umbrella
+    - look for the scissors
+    - search for the remote control
+    - go near the printer
+    - turn on the radio
+    - bring the cup to the garden
+    - forget the kitchen
+    - put the book on the table
+    - give me the bottle
+    - go back to the lab
+    - this is the sofa
+    - here is the garage
+    - follow the man
+    - walk slowly to the door
+    - pick up the cup
 test:
   in_grammar:
     - go to the lab
