@@ -12,10 +12,12 @@ from typing import Any, Sequence
 from knowbot import __version__
 from knowbot.errors import KnowbotError
 
-# Modules whose ``cli.register`` adds commands (one line each; keep the order of ``knowbot --help``).
+# Modules whose ``cli.register`` adds commands (one line each; keep the order of ``knowbot --help``):
+# "X" means knowbot/X/cli.py, a dotted "X.Y" the module knowbot/X/Y.py.
 COMMAND_MODULES: tuple[str, ...] = (
     "kb",
     "pnp",
+    "language.speech_cli",
 )
 
 
@@ -70,7 +72,7 @@ def _parser() -> argparse.ArgumentParser:
     # Each module with commands of its own registers them: knowbot/<module>/cli.py has
     # ``register(sub, parser_class)``, which adds its parsers and sets ``func`` on each.
     for module in COMMAND_MODULES:
-        importlib.import_module(f"knowbot.{module}.cli").register(sub, _Parser)
+        importlib.import_module(f"knowbot.{module}" if "." in module else f"knowbot.{module}.cli").register(sub, _Parser)
     return p
 
 
