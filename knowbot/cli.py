@@ -17,7 +17,10 @@ from knowbot.errors import KnowbotError
 COMMAND_MODULES: tuple[str, ...] = (
     "kb",
     "pnp",
+    "language",
     "language.speech_cli",
+    "perception",
+    "sim",
 )
 
 

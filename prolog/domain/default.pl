@@ -104,6 +104,7 @@ c('Fan', 'Appliance', ["fan"]).
 c('Device', 'Object', ["device", "gadget"]).          abstract('Device').
 c('Television', 'Device', ["television", "tv", "telly", "flat screen"]).
 c('Radio', 'Device', ["radio"]).
+c('RemoteControl', 'Device', ["remote", "remote control"]).
 c('Recorder', 'Device', ["recorder", "dvd", "dvd player"]).
 c('Console', 'Device', ["console", "game console"]).
 c('Computer', 'Device', ["computer", "pc", "personal computer", "macintosh", "pocketpc"]).
@@ -253,7 +254,10 @@ c('Beer', 'Drink', ["beer"]).
 c('Wine', 'Drink', ["wine"]).
 
 % ---- people and body ---------------------------------------------------------------------------
-c('Person', 'Object', ["person", "people", "man", "woman", "guy", "user", "friend", "mother", "me", "somebody", "someone"]).
+c('Person', 'Object', ["person", "people", "man", "woman", "guy", "user", "friend", "mother", "me", "somebody", "someone",
+                       "father", "mom", "dad", "child", "kid", "baby", "boy", "girl", "lady", "gentleman",
+                       "secretary", "professor", "teacher", "student", "doctor", "nurse", "boss", "colleague",
+                       "visitor", "guest", "customer", "owner", "neighbour", "neighbor", "grandma", "grandpa"]).
 c('Head', 'Object', ["head"]).
 c('Hair', 'Object', ["hair"]).
 c('Deck', 'Object', ["deck"]).

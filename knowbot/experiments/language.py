@@ -1,0 +1,203 @@
+"""The language experiments: HuRIC frames on text, Table 3.5 (action and full command recognition)."""
+from __future__ import annotations
+
+import xml.etree.ElementTree as ET
+from collections import Counter
+from pathlib import Path
+from typing import Any, Iterable
+
+from knowbot.errors import KnowbotError
+from knowbot.experiments import ExperimentResult, register
+from knowbot.progress import Progress
+
+
+def prf(tp: int, fp: int, fn: int) -> tuple[float, float, float]:
+    p = tp / (tp + fp) if tp + fp else 0.0
+    r = tp / (tp + fn) if tp + fn else 0.0
+    return p, r, (2 * p * r / (p + r) if p + r else 0.0)
+
+
+def read_huric_frames(path: Path) -> tuple[list[str], list[dict[str, Any]]]:
+    """The tokens (surface, lower case) and gold frames of a HuRIC example: [{name, lu: [first, last],
+    elements: [(type, first, last)]}], 0-based token indices."""
+    root = ET.parse(path).getroot()
+    cmd = root.find("commands/command")
+    if cmd is None:
+        raise KnowbotError("not a HuRIC example", path=str(path))
+    toks = sorted(((int(t.get("id")), t.get("surface", "").lower()) for t in cmd.iterfind("tokens/token")))
+    index = {tid: k for k, (tid, _) in enumerate(toks)}
+    frames = []
+    for fr in cmd.iterfind("semantics/frames/frame"):
+        lu = sorted(index[int(t.get("id"))] for t in fr.iterfind("lexicalUnit/token"))
+        els = []
+        for fe in fr.iterfind("frameElements/frameElement"):
+            ids = sorted(index[int(t.get("id"))] for t in fe.iterfind("token"))
+            if ids:
+                els.append((fe.get("type", ""), ids[0], ids[-1]))
+        frames.append({"name": fr.get("name", ""), "lu": [lu[0], lu[-1]] if lu else None, "elements": els})
+    return [w for _, w in toks], frames
+
+
+def score_frames(gold: list[dict], pred: list[Any]) -> dict[str, Counter]:
+    """Frame names (as multisets) and frame elements (frame, type, span) of one sentence."""
+    c = {"frame": Counter(), "element": Counter()}
+    g_names = Counter(f["name"] for f in gold)
+    p_names = Counter(f.name for f in pred)
+    tp = sum((g_names & p_names).values())
+    c["frame"].update(tp=tp, fp=sum(p_names.values()) - tp, fn=sum(g_names.values()) - tp)
+    g_els = Counter((f["name"], t, a, b) for f in gold for t, a, b in f["elements"])
+    p_els = Counter((f.name, e.type, e.first, e.last) for f in pred for e in f.elements)
+    tp = sum((g_els & p_els).values())
+    c["element"].update(tp=tp, fp=sum(p_els.values()) - tp, fn=sum(g_els.values()) - tp)
+    return c
+
+
+@register("huric", "HuRIC: frame and frame-element recognition on text")
+def huric(data: Path, out: Path | None) -> ExperimentResult:
+    from knowbot.language.parse import default_parser
+
+    d = data / "nlu" / "huric-dev" / "en"
+    files = sorted(d.glob("*/*.hrc"))
+    if not files:
+        raise KnowbotError(f"no HuRIC examples (*.hrc) under {d}")
+    parser = default_parser()
+    total = {"frame": Counter(), "element": Counter()}
+    per_frame: dict[str, Counter] = {}
+    errors = []
+    prog = Progress("huric", total=len(files), delay=0.5)
+    for f in files:
+        toks, gold = read_huric_frames(f)
+        pred = parser.parse(toks)
+        c = score_frames(gold, pred)
+        for k in total:
+            total[k].update(c[k])
+        for g in gold:
+            pf = per_frame.setdefault(g["name"], Counter())
+            pf["gold"] += 1
+            pf["found"] += any(p.name == g["name"] for p in pred)
+            m = next((p for p in pred if p.name == g["name"]), None)
+            pe = {(e.type, e.first, e.last) for e in m.elements} if m else set()
+            pf["elements"] += len(g["elements"])
+            pf["elements right"] += len(set(g["elements"]) & pe)
+        if c["frame"]["fp"] or c["frame"]["fn"] or c["element"]["fp"] or c["element"]["fn"]:
+            errors.append({"file": f"{f.parent.name}/{f.name}", "sentence": " ".join(toks),
+                           "gold": [{"name": g["name"], "elements": [[t, " ".join(toks[a:b + 1])] for t, a, b in g["elements"]]}
+                                    for g in gold],
+                           "parsed": [{"name": p.name, "elements": [[e.type, e.text] for e in p.elements]} for p in pred]})
+        prog.step(f.name)
+    fp, fr, ff = prf(total["frame"]["tp"], total["frame"]["fp"], total["frame"]["fn"])
+    ep, er, ef = prf(total["element"]["tp"], total["element"]["fp"], total["element"]["fn"])
+    rows = [{"frame": k, "gold": v["gold"], "found": v["found"], "elements": v["elements"],
+             "elements right": v["elements right"]} for k, v in sorted(per_frame.items(), key=lambda kv: -kv[1]["gold"])]
+    res = ExperimentResult(
+        "huric", "HuRIC development set (text): frames and frame elements (span and type)",
+        ["frame", "gold", "found", "elements", "elements right"], rows,
+        summary={"frame precision": fp, "frame recall": fr, "frame F1": ff,
+                 "element precision": ep, "element recall": er, "element F1": ef,
+                 "target frame F1": 0.90, "target element F1": 0.80, "commands": len(files),
+                 "sentences with an error": len(errors)},
+        reference="targets of issue #5; HuRIC (Bastianelli et al.) publishes no figure for this split",
+        notes=["an element is right when its frame, type and token span are all right"])
+    if out:
+        import json
+
+        (out / "huric-errors.json").write_text(json.dumps(errors, indent=1))
+    return res
+
+
+def corpus_path() -> Path:
+    return Path(__file__).resolve().parents[1] / "language" / "data" / "commands.yaml"
+
+
+def load_corpus(path: Path | None = None) -> list[dict]:
+    import yaml
+
+    path = path or corpus_path()
+    try:
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, yaml.YAMLError) as e:
+        raise KnowbotError(f"cannot read the command corpus ({e})", path=str(path)) from None
+    cmds = doc.get("commands") if isinstance(doc, dict) else None
+    if not isinstance(cmds, list):
+        raise KnowbotError("a corpus is a mapping with a list 'commands'", path=str(path))
+    return cmds
+
+
+def recognition_scores(items: Iterable[tuple[dict, list[Any]]]) -> dict[str, float]:
+    """Action Recognition (the right frame) and Full Command Recognition (the frame and all its
+    elements, type and words, right) as precision / recall / F1 over the corpus (thesis Table 3.5)."""
+    ar, fc = Counter(), Counter()
+    for cmd, frames in items:
+        gold = cmd["frames"]
+        g_names = Counter(g["name"] for g in gold)
+        p_names = Counter(f.name for f in frames)
+        tp = sum((g_names & p_names).values())
+        ar.update(tp=tp, fp=sum(p_names.values()) - tp, fn=sum(g_names.values()) - tp)
+        g_full = Counter((g["name"], tuple(sorted((e["type"], e["text"]) for e in g["elements"]))) for g in gold)
+        p_full = Counter((f.name, tuple(sorted((e.type, e.text) for e in f.elements))) for f in frames)
+        tp = sum((g_full & p_full).values())
+        fc.update(tp=tp, fp=sum(p_full.values()) - tp, fn=sum(g_full.values()) - tp)
+    out = {}
+    for name, c in (("action", ar), ("full command", fc)):
+        p, r, f = prf(c["tp"], c["fp"], c["fn"])
+        out.update({f"{name} precision": 100 * p, f"{name} recall": 100 * r, f"{name} F1": 100 * f})
+    return out
+
+
+THESIS_3_5 = {"WER": 0.258, "action F1": 84.82, "full command F1": 71.51}
+
+
+@register("table-3.5", "Table 3.5: action and full command recognition on text and on speech")
+def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int | None = None) -> ExperimentResult:
+    from knowbot.language.grammar import active_grammars
+    from knowbot.language.parse import default_parser, tokenize
+
+    cmds = load_corpus()[:limit] if limit else load_corpus()
+    parser = default_parser()
+
+    def parse_text(text: str, context: str) -> list[Any]:
+        return parser.parse(text, active_grammars([context] if context != "command" else []))
+
+    rows = []
+    text_items = [(c, parse_text(c["text"], c["context"])) for c in cmds]
+    s = recognition_scores(text_items)
+    rows.append({"input": "text", "WER": None, **{k: s[k] for k in ("action precision", "action recall",
+                 "action F1", "full command precision", "full command recall", "full command F1")}})
+    notes = [f"corpus: {len(cmds)} commands (knowbot/language/data/commands.yaml, tools/make_corpus.py)"]
+    errors = [{"text": c["text"], "gold": c["frames"], "parsed": [f.to_dict() for f in fs]}
+              for c, fs in text_items if recognition_scores([(c, fs)])["full command F1"] < 100]
+    if speech:
+        try:
+            from knowbot.experiments.speech import speech_run, wer  # the speech half (issue #5)
+        except ImportError:
+            speech_run = None
+            notes.append("speech: knowbot.experiments.speech is not available in this build")
+        if speech_run is not None:
+            from knowbot.language.jsgf import command_grammar
+
+            for voice, noise in (("en-us", None), ("en-gb", None), ("en-us", 10), ("en-gb", 10)):
+                res = speech_run([c["text"] for c in cmds], command_grammar(grammars=("command", "categorize",
+                                 "confirm", "which_place")), voices=(voice,), noise_db=(noise,))
+                hyps = [r[3] for r in res]
+                items = [(c, parse_text(h, c["context"])) for c, h in zip(cmds, hyps)]
+                s = recognition_scores(items)
+                rows.append({"input": f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean"),
+                             "WER": wer([c["text"] for c in cmds], hyps),
+                             **{k: s[k] for k in ("action precision", "action recall", "action F1",
+                                                  "full command precision", "full command recall",
+                                                  "full command F1")}})
+    rows.append({"input": "thesis (speech)", "WER": THESIS_3_5["WER"], "action F1": THESIS_3_5["action F1"],
+                 "full command F1": THESIS_3_5["full command F1"]})
+    res = ExperimentResult(
+        "table-3.5", "Table 3.5: action recognition and full command recognition (P / R / F1, %)",
+        ["input", "WER", "action precision", "action recall", "action F1", "full command precision",
+         "full command recall", "full command F1"], rows,
+        summary={"commands": len(cmds), "text errors": len(errors)},
+        reference="thesis Table 3.5 (speech, its own corpus): WER 0.258, action F1 84.82, full command F1 71.51",
+        notes=notes + ["each command is parsed with the command grammar plus its context's grammar",
+                       "full command: the frame and every element (type and words) right"])
+    if out:
+        import json
+
+        (out / "table-3.5-text-errors.json").write_text(json.dumps(errors, indent=1))
+    return res
