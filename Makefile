@@ -64,6 +64,7 @@ bench: build
 	$(PIN) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
 	$(PIN) $(PY) bench/bench_language.py --out bench/results/language.json
+	$(PIN) $(PY) bench/bench_speech.py --out bench/results/speech.json
 	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
 
 clean:

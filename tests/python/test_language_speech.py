@@ -1,0 +1,371 @@
+"""Speech in and out: espeak-ng synthesis -> pocketsphinx recognition round trips, grammar switching,
+run-time words, out-of-grammar rejection, endpointing, bad input, the CLI."""
+from __future__ import annotations
+
+import json
+import wave
+
+import numpy as np
+import pytest
+from scipy.io import wavfile
+
+from knowbot.cli import main
+from knowbot.errors import KnowbotError
+from knowbot.experiments.speech import add_noise, speech_run, wer
+from knowbot.language.speech import (Recognizer, espeak_available, ipa_to_arpabet, jsgf_words, load_audio, pronounce,
+                                     sound_device_available, speak, split_utterances, synthesize, voices)
+
+needs_espeak = pytest.mark.skipif(not espeak_available(),
+                                  reason="espeak-ng is not installed (apt-get install espeak-ng): these tests "
+                                         "synthesise the speech they recognise")
+
+NAV = """#JSGF V1.0;
+grammar nav;
+public <cmd> = [please] (go | move) to the (kitchen | bathroom | office | corridor) | bring the (cup | book) to the (kitchen | office) | turn (left | right) | stop;
+"""
+ANSWER = """#JSGF V1.0;
+grammar answer;
+public <answer> = yes | no | (that is | it is) (right | wrong);
+"""
+
+
+@pytest.fixture(scope="module")
+def rec() -> Recognizer:
+    return Recognizer({"nav": NAV, "answer": ANSWER})
+
+
+@pytest.fixture(scope="module")
+def say():
+    if not espeak_available():
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    cache: dict = {}
+
+    def _say(text: str, voice: str = "en-us") -> np.ndarray:
+        if (text, voice) not in cache:
+            cache[text, voice] = synthesize(text, voice=voice)
+        return cache[text, voice]
+    return _say
+
+
+# -- round trips and grammars --------------------------------------------------------------------
+
+@needs_espeak
+@pytest.mark.parametrize("voice", ["en-us", "en-gb"])
+@pytest.mark.parametrize("text", ["go to the kitchen", "bring the cup to the office", "turn left"])
+def test_round_trip(rec, say, text, voice):
+    r = rec.recognize(say(text, voice), grammar="nav")
+    assert (r.text, r.rejected) == (text, False), r.reason
+    assert 0.5 <= r.confidence <= 1.0
+    assert [w.text for w in r.words] == text.split()
+    assert all(0 <= w.start < w.end <= r.seconds + 1e-6 for w in r.words)
+    assert r.seconds == pytest.approx(len(say(text, voice)) / 16000)
+
+
+@needs_espeak
+def test_results_are_reproducible(rec, say):
+    a, b = rec.recognize(say("go to the office"), grammar="nav"), rec.recognize(say("go to the office"), grammar="nav")
+    assert (a.text, a.confidence, a.scores) == (b.text, b.confidence, b.scores)
+
+
+@needs_espeak
+def test_grammar_switching(rec, say):
+    rec.activate("answer")
+    assert rec.active == "answer"
+    assert rec.recognize(say("yes")).text == "yes"
+    assert rec.recognize(say("that is wrong")).text == "that is wrong"
+    # a grammar for one utterance does not change the active one
+    assert rec.recognize(say("stop"), grammar="nav").text == "stop"
+    assert rec.active == "answer"
+    rec.activate("nav")
+    assert rec.recognize(say("move to the bathroom")).text == "move to the bathroom"
+    with pytest.raises(KnowbotError, match="no grammar 'nope'"):
+        rec.activate("nope")
+
+
+@needs_espeak
+def test_add_word_at_run_time(say):
+    r = Recognizer({"nav": NAV})
+    assert r.pronunciation("quokka") is None
+    phones = r.add_word("quokka")
+    assert phones == r.pronunciation("quokka") and set(phones.split()) <= {"K", "W", "AA", "AO", "AH", "OW"}
+    r.add_grammar("zoo", "#JSGF V1.0; grammar zoo; public <z> = (go | bring the cup) to the (quokka | kitchen);")
+    assert r.active == "nav"  # adding does not switch
+    out = r.recognize(say("go to the quokka"), grammar="zoo")
+    assert (out.text, out.rejected) == ("go to the quokka", False)
+    # a grammar's words missing from the dictionary are added with espeak-ng's pronunciation
+    added = r.add_grammar("zoo2", "#JSGF V1.0; grammar zoo2; public <z> = go to the florbix;")
+    assert added == ["florbix"] and r.added_words["florbix"]
+    assert r.recognize(say("go to the florbix"), grammar="zoo2").text == "go to the florbix"
+
+
+def test_add_word_errors(rec):
+    with pytest.raises(KnowbotError, match="phones must be ARPAbet"):
+        rec.add_word("blorp", "B L QQ P")
+    with pytest.raises(KnowbotError, match="one token"):
+        rec.add_word("two words", "T UW")
+    with pytest.raises(KnowbotError, match="one token"):
+        rec.add_word("", "T UW")
+    assert rec.add_word("zorblat", "Z AO R B L AE T") == "Z AO R B L AE T"
+
+
+@needs_espeak
+def test_pronounce_maps_espeak_to_arpabet():
+    assert pronounce("kitchen") == "K IH CH AH N"
+    assert pronounce("quokka") == "K W AA K AH"
+    assert ipa_to_arpabet(["tʃ", "ˈɜː", "tʃ"]) == ["CH", "ER", "CH"]
+    with pytest.raises(KnowbotError, match="no ARPAbet phone"):
+        ipa_to_arpabet(["ǃ"])
+
+
+# -- out-of-grammar rejection (its own test: a grammar search forces everything onto the grammar) ---
+
+@needs_espeak
+@pytest.mark.parametrize("voice", ["en-us", "en-gb"])
+def test_out_of_grammar_speech_is_rejected(say, voice):
+    r = Recognizer({"nav": NAV, "answer": ANSWER})
+    for text in ("what is the weather like today", "tell me a joke", "the stock market fell sharply yesterday",
+                 "i would like a cup of coffee"):
+        out = r.recognize(say(text, voice))
+        assert out.rejected, (text, out.text, out.confidence)
+        assert out.reason.startswith("out of grammar")
+        assert out.confidence < r.threshold
+
+
+@needs_espeak
+def test_threshold_is_the_users(say):
+    lenient, strict = Recognizer({"nav": NAV}, threshold=0.0), Recognizer({"nav": NAV}, threshold=1.0)
+    assert not lenient.recognize(say("tell me a joke")).rejected  # forced onto the grammar
+    assert strict.recognize(say("go to the kitchen")).rejected
+    with pytest.raises(KnowbotError, match="threshold"):
+        Recognizer({"nav": NAV}, threshold=2)
+
+
+# -- endpointing ------------------------------------------------------------------------------------
+
+@needs_espeak
+def test_endpointing_two_utterances_in_one_file(tmp_path, say):
+    gap = np.zeros(16000, np.int16)
+    x = np.concatenate([gap[:4000], say("go to the kitchen"), gap, say("turn right", "en-gb"), gap[:8000]])
+    path = tmp_path / "two.wav"
+    wavfile.write(path, 16000, x)
+    utts = split_utterances(path)
+    assert len(utts) == 2
+    assert utts[0].end < utts[1].start
+    out = list(Recognizer({"nav": NAV}).recognize_stream(path))
+    assert [o.text for o in out] == ["go to the kitchen", "turn right"]
+    assert out[1].start == pytest.approx(utts[1].start)
+    # the same as a live stream of small blocks
+    blocks = (x[i:i + 1000] for i in range(0, len(x), 1000))
+    assert [o.text for o in Recognizer({"nav": NAV}).recognize_stream(blocks)] == ["go to the kitchen", "turn right"]
+
+
+def test_endpointing_silence_finds_nothing():
+    assert split_utterances(np.zeros(32000, np.int16)) == []
+
+
+# -- audio input and bad input ----------------------------------------------------------------------
+
+@needs_espeak
+@pytest.mark.parametrize("rate", [8000, 22050, 44100, 48000])
+def test_other_sample_rates_are_resampled(tmp_path, say, rate):
+    path = synthesize("go to the office", tmp_path / "a.wav", sample_rate=rate)
+    with wave.open(str(path)) as w:
+        assert w.getframerate() == rate
+    r = Recognizer({"nav": NAV}).recognize(path)
+    assert r.text == "go to the office" and not r.rejected
+
+
+@needs_espeak
+@pytest.mark.parametrize("kind", ["stereo", "uint8", "int32", "float32", "float-array", "bytes"])
+def test_wav_formats(tmp_path, say, kind):
+    x = say("turn left")
+    path = tmp_path / "f.wav"
+    f = x.astype(np.float32) / 32768.0
+    data = {"stereo": np.stack([x, x], axis=1), "uint8": (x // 256 + 128).astype(np.uint8),
+            "int32": x.astype(np.int32) << 16, "float32": f}.get(kind)
+    if data is not None:
+        wavfile.write(path, 16000, data)
+        source = path
+    elif kind == "float-array":
+        source = f
+    else:
+        wavfile.write(path, 16000, x)
+        source = path.read_bytes()
+    r = Recognizer({"nav": NAV}).recognize(source)
+    assert r.text == "turn left", kind
+
+
+def test_numpy_input_needs_its_rate():
+    x = (np.sin(np.arange(8000) / 5.0) * 8000).astype(np.int16)
+    assert len(load_audio(x, sample_rate=8000)) == 16000
+    with pytest.raises(KnowbotError, match="shape"):
+        load_audio(np.zeros((2, 3, 4)))
+    with pytest.raises(KnowbotError, match="NaN"):
+        load_audio(np.array([0.0, np.nan]))
+    with pytest.raises(KnowbotError, match="positive"):
+        load_audio(x, sample_rate=0)
+
+
+def test_bad_audio(tmp_path, rec):
+    with pytest.raises(KnowbotError, match="empty"):
+        rec.recognize(b"")
+    with pytest.raises(KnowbotError, match="not a WAV file"):
+        rec.recognize(b"ID3\x03 this is an mp3, honest")
+    (tmp_path / "t.wav").write_text("hello, I am text")
+    with pytest.raises(KnowbotError, match="not a WAV file") as e:
+        rec.recognize(tmp_path / "t.wav")
+    assert e.value.path == str(tmp_path / "t.wav")
+    with pytest.raises(KnowbotError, match="no such audio file"):
+        rec.recognize(tmp_path / "missing.wav")
+    (tmp_path / "cut.wav").write_bytes(b"RIFF\x24\x00\x00\x00WAVEfmt ")
+    with pytest.raises(KnowbotError, match="cannot read this WAV file"):
+        rec.recognize(tmp_path / "cut.wav")
+    with pytest.raises(KnowbotError, match="numpy array"):
+        rec.recognize(12345)  # type: ignore[arg-type]
+
+
+def test_empty_silent_short_and_long_audio_are_rejected(tmp_path, rec):
+    wavfile.write(tmp_path / "empty.wav", 16000, np.zeros(0, np.int16))
+    assert rec.recognize(tmp_path / "empty.wav").reason == "empty audio (no samples)"
+    silent = rec.recognize(np.zeros(3 * 16000, np.int16))
+    assert silent.rejected and silent.reason == "no speech (silence)" and silent.text == ""
+    hiss = np.random.default_rng(0).normal(0, 20, 16000).astype(np.int16)
+    assert rec.recognize(hiss).rejected
+    assert "too short" in rec.recognize(np.ones(800, np.int16)).reason
+    long = Recognizer({"nav": NAV}, max_seconds=5).recognize(np.zeros(6 * 16000, np.int16) + 1)
+    assert long.rejected and "too long" in long.reason and "recognize_stream" in long.reason
+
+
+def test_long_recording_is_streamed():
+    # 90 s, longer than one utterance may be: the stream API goes through it in blocks
+    rng = np.random.default_rng(1)
+    x = np.zeros(90 * 16000, np.int16)
+    x[40 * 16000:40 * 16000 + 8000] = (rng.normal(0, 3000, 8000)).astype(np.int16)
+    out = list(Recognizer({"nav": NAV}).recognize_stream(x))
+    assert len(out) <= 1 and all(o.start > 39 for o in out)
+
+
+# -- JSGF checks (pocketsphinx aborts the process on some malformed grammars) -------------------------
+
+@pytest.mark.parametrize("body, message", [
+    ("public <a> = go to the kitchen | florbix /2/ (yes | no);", "must begin an alternative"),
+    ("public <a> = /2/ go | stop;", "all must"),
+    ("public <a> = go <b>;", "not defined"),
+    ("public <a> = (go | stop;", "not closed"),
+    ("<a> = go;", "no public rule"),
+    ("public <a> = go;; stop;", "not a rule definition"),
+    ("public <a> = go | ;", "empty alternative"),
+    ('public <a> = "go there";', "quoted"),
+    ("import <other.*>; public <a> = go;", "imports"),
+    ("public <a> = go", "does not end with ';'"),
+])
+def test_bad_jsgf(rec, body, message):
+    with pytest.raises(KnowbotError, match=message):
+        rec.add_grammar("bad", f"#JSGF V1.0; grammar g; {body}")
+    assert "bad" not in rec.grammars
+
+
+def test_jsgf_words_and_weights():
+    words = jsgf_words("#JSGF V1.0; grammar g; /* c */ public <a> = /3/ go [to] <b> {tag} | /1/ stop; <b> = the (x | y)+;")
+    assert words == ["go", "to", "stop", "the", "x", "y"]
+    r = Recognizer()
+    r.add_grammar("w", "#JSGF V1.0; grammar g; public <a> = /0.7/ go to the kitchen | /0.3/ stop;")
+    assert r.accepts("go to the kitchen") and not r.accepts("go to the garden")
+    with pytest.raises(KnowbotError, match="no grammar"):
+        Recognizer().recognize(np.zeros(16000, np.int16))
+    with pytest.raises(KnowbotError, match="bad grammar name"):
+        r.add_grammar("_phone_loop", NAV)
+
+
+# -- synthesis -------------------------------------------------------------------------------------
+
+@needs_espeak
+def test_synthesize(tmp_path):
+    p = synthesize("hello there", tmp_path / "h.wav", voice="en-us+f3", speed=200)
+    rate, data = wavfile.read(p)
+    assert rate == 16000 and data.dtype == np.int16 and len(data) > 8000
+    x = synthesize("hello there", voice="en-gb")
+    assert isinstance(x, np.ndarray) and x.dtype == np.int16
+    assert {"en-us", "en-gb"} <= {v.name for v in voices("en")}
+    assert "f3" in {v.name for v in voices(variants=True)}
+    with pytest.raises(KnowbotError, match="voice"):
+        synthesize("hello", voice="xx-nothing")
+    with pytest.raises(KnowbotError, match="not a voice name"):
+        synthesize("hello", voice="en; rm -rf /")
+    with pytest.raises(KnowbotError, match="empty"):
+        synthesize("   ")
+    with pytest.raises(KnowbotError, match="speed"):
+        synthesize("hello", speed=5)
+    with pytest.raises(KnowbotError, match="cannot write"):
+        synthesize("hello", tmp_path / "no" / "such" / "dir.wav")
+    # text that looks like an option is spoken, not parsed
+    assert len(synthesize("--help")) > 1000
+
+
+@needs_espeak
+@pytest.mark.skipif(sound_device_available(), reason="a sound device exists here")
+def test_speak_without_a_device_says_so():
+    with pytest.raises(KnowbotError, match="no sound device"):
+        speak("hello")
+
+
+# -- experiments' helpers ----------------------------------------------------------------------------
+
+def test_wer():
+    assert wer(["go to the kitchen"], ["go to the kitchen"]) == 0.0
+    assert wer(["go to the kitchen", "stop"], ["go to kitchen now", ""]) == pytest.approx(3 / 5)
+    with pytest.raises(KnowbotError):
+        wer(["a"], [])
+    with pytest.raises(KnowbotError):
+        wer([""], [""])
+
+
+def test_add_noise_snr():
+    x = (np.sin(np.arange(16000) / 3.0) * 10000).astype(np.int16)
+    y = add_noise(x, 10.0, seed=3)
+    n = y.astype(float) - x
+    assert 10 * np.log10(np.mean(x.astype(float) ** 2) / np.mean(n ** 2)) == pytest.approx(10.0, abs=0.3)
+    assert np.array_equal(y, add_noise(x, 10.0, seed=3))
+
+
+@needs_espeak
+def test_speech_run():
+    res = speech_run(["go to the kitchen", "turn left"], NAV, voices=("en-us",), noise_db=(None, 10), progress=None)
+    assert [(r.reference, r.voice, r.noise_db) for r in res] == [
+        ("go to the kitchen", "en-us", None), ("go to the kitchen", "en-us", 10),
+        ("turn left", "en-us", None), ("turn left", "en-us", 10)]
+    ref, voice, noise, hyp, conf, rejected = res[0]
+    assert hyp == ref and not rejected and 0 <= conf <= 1
+    assert wer([r.reference for r in res], [r.hypothesis for r in res]) <= 0.25
+
+
+# -- the CLI ----------------------------------------------------------------------------------------
+
+@needs_espeak
+def test_cli_say_and_listen(tmp_path, capsys):
+    wav, grammar = tmp_path / "cmd.wav", tmp_path / "nav.jsgf"
+    grammar.write_text(NAV)
+    assert main(["say", "bring the book to the kitchen", "-o", str(wav), "--voice", "en-gb", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["path"] == str(wav) and doc["seconds"] > 1
+    assert main(["listen", str(wav), "--jsgf", str(grammar), "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert {"text", "confidence", "rejected", "frames"} <= set(doc)
+    assert (doc["text"], doc["rejected"]) == ("bring the book to the kitchen", False)
+    assert isinstance(doc["frames"], list)
+    assert main(["say", "what a lovely day it is", "-o", str(wav)]) == 0
+    capsys.readouterr()
+    assert main(["listen", str(wav), "--jsgf", str(grammar), "--json"]) == 1  # rejected
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["rejected"] and doc["frames"] == [] and doc["reason"].startswith("out of grammar")
+    assert main(["listen", str(wav), "--jsgf", str(grammar)]) == 1
+    assert "rejected" in capsys.readouterr().out
+
+
+def test_cli_bad_input(tmp_path, capsys):
+    (tmp_path / "x.wav").write_text("not audio")
+    (tmp_path / "g.jsgf").write_text(NAV)
+    assert main(["listen", str(tmp_path / "x.wav"), "--jsgf", str(tmp_path / "g.jsgf")]) == 2
+    assert "not a WAV file" in capsys.readouterr().err
+    assert main(["listen", str(tmp_path / "x.wav"), "--jsgf", str(tmp_path / "none.jsgf")]) == 2
+    assert main(["say"]) == 2
