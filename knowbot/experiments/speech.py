@@ -198,14 +198,20 @@ def load_sentences(path: Path = DATA) -> dict[str, Any]:
         return yaml.safe_load(fh)
 
 
-def command_grammar() -> tuple[str, str]:
-    """The grammar to test: the language package's command grammar when it is there, else the
-    small grammar of the data file. Returns (JSGF text, where it came from)."""
-    try:
-        from knowbot.language.jsgf import command_grammar as lead_grammar  # type: ignore[attr-defined]
-    except ImportError:
-        return load_sentences()["grammar"], "the small grammar of knowbot/experiments/data/speech_rejection.yaml"
-    return lead_grammar(), "knowbot.language.jsgf.command_grammar()"
+def command_grammar(which: str = "sample") -> tuple[str, str]:
+    """The grammar to test, with where it came from: ``"sample"``, the small grammar of the data file
+    (the rejection margin was calibrated on it), or ``"commands"``, the language package's command
+    grammar (``knowbot.language.jsgf.command_grammar()``; the sample one when it is not there)."""
+    if which == "commands":
+        try:
+            from knowbot.language.jsgf import command_grammar as lead_grammar
+        except ImportError:
+            pass
+        else:
+            return lead_grammar(), "knowbot.language.jsgf.command_grammar()"
+    elif which != "sample":
+        raise KnowbotError(f"grammar must be 'sample' or 'commands', not {which!r}", field="grammar")
+    return load_sentences()["grammar"], "the sample grammar of knowbot/experiments/data/speech_rejection.yaml"
 
 
 def run_cases(rec: Any, sentences: dict[str, Any], part: str, voices: Sequence[str],

@@ -147,7 +147,7 @@ def write_wav(path: str | os.PathLike, samples: np.ndarray, sample_rate: int = S
     x = x.astype("<i2")
     p = Path(path)
     try:
-        with wave.open(str(p), "wb") as w:
+        with open(p, "wb") as fh, wave.open(fh, "wb") as w:
             w.setnchannels(1)
             w.setsampwidth(2)
             w.setframerate(int(sample_rate))
@@ -716,7 +716,7 @@ class Recognizer:
         if not 0.05 <= margin_seconds <= 5.0:
             raise KnowbotError(f"margin_seconds must be 0.05..5, not {margin_seconds}", field="margin_seconds")
         self.margin_seconds = float(margin_seconds)
-        settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=False, beam=beam,
+        settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=False, cmn="batch", beam=beam,
                         pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE)
         settings.update(config)
         try:

@@ -1,7 +1,7 @@
 # Utterances for `knowbot experiments run rejection` (knowbot/experiments/speech.py).
-# grammar: a small robot-command grammar, used when the language package's command grammar
-#   (knowbot.language.jsgf.command_grammar) is not there; with it, in-grammar sentences are taken from
-#   here when the command grammar accepts them and out-of-grammar ones when it does not.
+# grammar: a small robot-command grammar (the experiment's grammar, on which the margin was
+#   calibrated); in-grammar sentences are used when the grammar accepts them, out-of-grammar ones when
+#   it does not.
 # dev: the sentences the rejection margin's weights and offset were chosen on (MARGIN_* in
 #   knowbot/language/speech.py); test: held-out sentences the experiment reports.
 # out_of_grammar: chit-chat, other domains and near misses (a command with a word or a
