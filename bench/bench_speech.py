@@ -3,8 +3,9 @@ for rejection) and espeak-ng synthesis speed. Writes bench/results/speech.json.
 
     .venv/bin/python bench/bench_speech.py [--out bench/results/speech.json] [--repeats 3]
 
-Run it on one core (``make bench`` pins it with taskset). The grammar is the language package's
-command grammar when it is there, else the sample grammar of the rejection experiment.
+Run it on one core (``make bench`` pins it with taskset). The grammar is the sample grammar of the
+rejection experiment; when the language package's command grammar is there, a few corpus commands are
+also timed on it (``recognition_command_grammar``).
 """
 from __future__ import annotations
 
@@ -28,6 +29,7 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--out", default="bench/results/speech.json")
     ap.add_argument("--repeats", type=int, default=3, help="recognitions of each utterance (default 3)")
+    ap.add_argument("--big", type=int, default=8, help="corpus commands on the command grammar (default 8)")
     args = ap.parse_args()
     if not espeak_available():
         print("bench_speech: skipped: espeak-ng is not installed (apt-get install espeak-ng)", file=sys.stderr)
@@ -82,6 +84,29 @@ def main() -> int:
                       "x_faster_than_real_time": round(synth_audio / synth_wall, 1),
                       "note": "espeak-ng runs as a subprocess: wall time includes starting it"},
     }
+    big, big_source = command_grammar("commands")
+    if big_source != source:  # the language package's command grammar: a much larger network
+        t0 = time.perf_counter()
+        rec2 = Recognizer({"commands": big})
+        setup2 = time.perf_counter() - t0
+        from knowbot.experiments.language import load_corpus
+
+        cmds = [c["text"] for c in load_corpus() if c["context"] == "command" and rec2.accepts(c["text"])]
+        cmds = cmds[::max(1, len(cmds) // args.big)][:args.big]
+        c2 = s2 = 0.0
+        right = 0
+        for t in cmds:
+            x = np.concatenate([pad, synthesize(t), pad])
+            c0 = time.process_time()
+            r = rec2.recognize(x)
+            c2 += time.process_time() - c0
+            s2 += r.seconds
+            right += r.text == t
+        doc["recognition_command_grammar"] = {
+            "grammar": big_source, "grammar_bytes": len(big), "setup_seconds": round(setup2, 2),
+            "utterances": len(cmds), "audio_seconds": round(s2, 2), "cpu_seconds": round(c2, 3),
+            "real_time_factor_cpu": round(c2 / s2, 4) if s2 else None, "exactly_right": right}
+        print(f"command grammar: {c2 / s2:.3f} x real time on {len(cmds)} corpus commands, {right} exactly right")
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=2) + "\n")
     print(f"recognition: {cpu:.2f} s CPU for {seconds:.1f} s of audio = {cpu / seconds:.3f} x real time "
