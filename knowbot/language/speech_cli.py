@@ -23,7 +23,8 @@ def register(sub: Any, parser_class: type) -> None:
     li.add_argument("wav", help="the WAV file")
     li.add_argument("--jsgf", metavar="FILE.jsgf", help="recognise with this JSGF grammar instead of the command grammar")
     li.add_argument("--grammar", metavar="NAME",
-                    help="the command grammar's context to use (a name the language package's grammars know)")
+                    help="add a context's grammar to the command grammar: categorize, confirm, which_place "
+                         "(or the context place CCategorize, CConfirm, CWhichPlace)")
     li.add_argument("--threshold", type=float, default=0.5, help="confidence below which to reject (0..1, default 0.5)")
     li.add_argument("--stream", action="store_true",
                     help="split the recording into utterances and recognise each (one JSON document per line with --json)")
@@ -74,10 +75,14 @@ def _grammar_text(args: argparse.Namespace) -> tuple[str, str]:
               "(knowbot/experiments/data/speech_rejection.yaml); pass --jsgf FILE.jsgf for another", file=sys.stderr)
         return load_sentences()["grammar"], "commands"  # the sample grammar of the rejection experiment
     if args.grammar:
-        try:
-            return command_grammar(args.grammar), args.grammar
-        except TypeError:
-            raise KnowbotError("the command grammar has no contexts: leave out --grammar", field="--grammar") from None
+        from knowbot.language.grammar import CONTEXT_GRAMMARS, GRAMMARS, active_grammars
+
+        if args.grammar not in GRAMMARS and args.grammar not in CONTEXT_GRAMMARS:
+            raise KnowbotError(f"no grammar or context {args.grammar!r} (grammars: {', '.join(GRAMMARS)}; "
+                               f"contexts: {', '.join(k for k in CONTEXT_GRAMMARS if k[0].isupper())})",
+                               field="--grammar")
+        sets = active_grammars([] if args.grammar == "command" else [args.grammar])
+        return command_grammar(grammars=tuple(sets)), "_".join(sets)
     return command_grammar(), "commands"
 
 
