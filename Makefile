@@ -33,7 +33,7 @@ deps:
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy scikit-learn pyswip pytest hypothesis
+	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy scikit-learn pyswip pocketsphinx pytest hypothesis
 
 venv: deps $(PY)
 
@@ -65,6 +65,7 @@ bench: build
 	$(PIN) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
 	$(PIN) $(PY) bench/bench_language.py --out bench/results/language.json
+	$(PIN) $(PY) bench/bench_speech.py --out bench/results/speech.json
 	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
 	$(PIN) $(PY) bench/bench_perception.py --out bench/results/perception.json
 	$(PIN) $(PY) bench/bench_profile.py --out bench/results/profile.json

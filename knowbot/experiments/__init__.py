@@ -109,6 +109,7 @@ def _load_all() -> None:
     from knowbot.experiments import robot  # noqa: F401  (registers table-3.6, table-3.7)
     from knowbot.experiments import perception  # noqa: F401  (table-3.3, dot-detection, table-3.4, pose-error)
     from knowbot.experiments import profile  # noqa: F401  (registers figure-5.4, cdsr)
+    from knowbot.experiments import speech  # noqa: F401  (registers rejection)
 
 
 _load_all()
