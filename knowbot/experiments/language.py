@@ -148,7 +148,8 @@ THESIS_3_5 = {"WER": 0.258, "action F1": 84.82, "full command F1": 71.51}
 
 
 @register("table-3.5", "Table 3.5: action and full command recognition on text and on speech")
-def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int | None = None) -> ExperimentResult:
+def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int | None = None,
+              speech_every: int = 5) -> ExperimentResult:
     from knowbot.language.grammar import active_grammars
     from knowbot.language.parse import default_parser, tokenize
 
@@ -173,16 +174,33 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
             speech_run = None
             notes.append("speech: knowbot.experiments.speech is not available in this build")
         if speech_run is not None:
-            from knowbot.language.jsgf import command_grammar
+            from knowbot.language.jsgf import to_jsgf
+            from knowbot.language.lexicon import Lexicon
+            from knowbot.language.speech import Recognizer
 
+            # the recogniser's grammar: the same rules, with the names of this corpus's world (a robot's
+            # recogniser knows the words of its building, not the whole taxonomy: the full one is too slow)
+            vocab = {w for c in cmds for w in tokenize(c["text"])}
+            small = Lexicon()
+            full = parser.lexicon
+            for t, e in full.entries.items():
+                if all(w in vocab for w in t) and t not in full.plural_forms:
+                    small.entries[t] = e
+                    small.first[t[0]] = max(small.first.get(t[0], 0), len(t))
+            small.relations = full.relations
+            rec = Recognizer({"commands": to_jsgf(small, ("command", "categorize", "confirm", "which_place"))})
+            spoken = cmds[::speech_every]
+            notes.append(f"speech: every {speech_every}th command ({len(spoken)}), espeak-ng voices en-us and en-gb, "
+                         "clean and with white noise at 10 dB SNR, recognised by pocketsphinx on the grammar "
+                         f"restricted to the corpus's names ({len(small.entries)} names)")
             for voice, noise in (("en-us", None), ("en-gb", None), ("en-us", 10), ("en-gb", 10)):
-                res = speech_run([c["text"] for c in cmds], command_grammar(grammars=("command", "categorize",
-                                 "confirm", "which_place")), voices=(voice,), noise_db=(noise,))
+                res = speech_run([c["text"] for c in spoken], "", voices=(voice,), noise_db=(noise,), recognizer=rec,
+                                 progress=f"table-3.5 speech {voice} {noise or 'clean'}")
                 hyps = [r[3] for r in res]
-                items = [(c, parse_text(h, c["context"])) for c, h in zip(cmds, hyps)]
+                items = [(c, parse_text(h, c["context"])) for c, h in zip(spoken, hyps)]
                 s = recognition_scores(items)
                 rows.append({"input": f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean"),
-                             "WER": wer([c["text"] for c in cmds], hyps),
+                             "WER": wer([c["text"] for c in spoken], hyps),
                              **{k: s[k] for k in ("action precision", "action recall", "action F1",
                                                   "full command precision", "full command recall",
                                                   "full command F1")}})

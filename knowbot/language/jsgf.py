@@ -12,12 +12,13 @@ from __future__ import annotations
 import re
 from typing import Iterable
 
-from knowbot.language.grammar import GRAMMARS, FrameRule, Grammar, Role
+from knowbot.language.grammar import GRAMMARS, MANNER as MANNER_WORDS, FrameRule, Grammar, Role
 from knowbot.language.lexicon import AREA, OBJECT, PERSON, STRUCTURE, Lexicon
 from knowbot.language.parse import ADJECTIVES, COLOURS
 
 _WORD = re.compile(r"^[a-z][a-z0-9'-]*$")
-DETERMINERS = ("the", "a", "an", "this", "that", "my", "your", "some", "any")
+# few determiners: synthetic "the" is easily heard as "that" when both are allowed everywhere
+DETERMINERS = ("the", "a", "an", "my")
 ATTACH = ("of", "near", "next to", "close to", "in", "on", "at", "behind", "in front of", "on the left of",
           "on the right of", "to the left of", "to the right of", "beside", "under", "far from",
           "nearest to", "closest to")
@@ -65,8 +66,10 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
         if rule.copula and start_roles:
             subj = start_roles[0]
             used_np.add(_classes(subj))
-            parts = [f"(<np_{'_'.join(c.lower() for c in _classes(subj))}> | this | that | it)"] + parts
+            parts = [f"(<np_{'_'.join(c.lower() for c in _classes(subj))}> | this | it)"] + parts
             start_roles = start_roles[1:]
+        if any(r.kind == "adv" for r in start_roles):  # "walk slowly to the kitchen" and "walk to the kitchen slowly"
+            parts.append(f"[{_alt(MANNER_WORDS, known)}]")
         for role in start_roles:
             item = _role(role, used_np, known)
             parts.append(item if role is needed else f"[{item}]")
