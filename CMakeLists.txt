@@ -37,12 +37,19 @@ add_library(knowbot_petri STATIC
 target_include_directories(knowbot_petri PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_compile_options(knowbot_petri PRIVATE -Wall -Wextra)
 
+add_library(knowbot_tasks STATIC
+  cpp/tasks/forest.cpp
+  cpp/tasks/miner.cpp)
+target_include_directories(knowbot_tasks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+target_compile_options(knowbot_tasks PRIVATE -Wall -Wextra)
+
 # ---- Python extension ------------------------------------------------------------------------
 if(KNOWBOT_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
-  pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp bindings/petri.cpp)
-  target_link_libraries(_core PRIVATE knowbot_gridmap knowbot_petri)
+  pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp bindings/petri.cpp
+                    bindings/tasks.cpp)
+  target_link_libraries(_core PRIVATE knowbot_gridmap knowbot_petri knowbot_tasks)
   install(TARGETS _core LIBRARY DESTINATION knowbot)
   # the knowledge base's Prolog files travel with the package (knowbot.kb looks beside it)
   install(DIRECTORY prolog/ DESTINATION knowbot/prolog FILES_MATCHING PATTERN "*.pl")
@@ -57,6 +64,9 @@ if(KNOWBOT_BUILD_TESTS)
   add_executable(test_petri tests/cpp/test_petri.cpp)
   target_link_libraries(test_petri PRIVATE knowbot_petri)
   add_test(NAME petri COMMAND test_petri)
+  add_executable(test_tasks tests/cpp/test_tasks.cpp)
+  target_link_libraries(test_tasks PRIVATE knowbot_tasks)
+  add_test(NAME tasks COMMAND test_tasks)
 endif()
 
 if(KNOWBOT_BUILD_BENCH)
