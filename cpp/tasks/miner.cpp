@@ -62,6 +62,12 @@ struct Level {
   std::vector<Bucket> buckets;  // the first `used` are live
   size_t used = 0;
   std::vector<int> minLo;
+  std::vector<char> anyOk;
+  /** allowed[d * nf + f]: label f may attach at rightmost-path depth d (the pattern without its last node
+   *  had that extension frequent, or the last node's label and f form a frequent pair). */
+  std::vector<char> allowed;
+  /** frequent[d * nf + f]: this pattern's extension (d, f) is frequent. */
+  std::vector<char> frequent;
 };
 
 class Miner {
@@ -77,7 +83,7 @@ class Miner {
     root.used = 0;
     for (int v = 0; v < f_.nodes(); ++v) {
       const int fi = freqIdx_[f_.label[v]];
-      if (fi >= 0) add(root, 0, fi, nullptr, 0, v);
+      if (fi >= 0) add(root, 0, fi, nullptr, 0, v, treeOf_[v]);
     }
     sortLevel(root, 1);
     std::vector<int> code, rm{0};
@@ -85,7 +91,14 @@ class Miner {
       Bucket& b = root.buckets[i];
       code.assign(1, freqLabel_[b.f]);
       if (!emit(code, 1, b)) break;
-      if (p_.maxSize == 0 || p_.maxSize > 1) grow(code, rm, 1, b.rows, 1);
+      if (p_.maxSize == 0 || p_.maxSize > 1) {
+        if (prune_) {
+          Level& next = levels_[1];
+          next.allowed.assign(pairOk_.begin() + static_cast<long>(b.f) * nf_,
+                              pairOk_.begin() + static_cast<long>(b.f + 1) * nf_);
+        }
+        grow(code, rm, 1, b.rows, 1);
+      }
     }
     clearLevel(root);
     return std::move(out_);
@@ -95,8 +108,13 @@ class Miner {
   const Forest& f_;
   MinerParams p_;
   bool full_;
-  std::vector<int> scopeEnd_, treeOf_, freqIdx_, freqLabel_;
+  std::vector<int> scopeEnd_, treeOf_, freqIdx_, freqLabel_, nodeF_;
   int nf_ = 0;
+  bool prune_ = false;          // candidate pruning with the tables below
+  std::vector<char> pairOk_;    // pairOk_[a * nf + b]: a pattern of two nodes, a over b, is frequent
+  bool twoPass_ = false;        // count extensions before collecting occurrences (dense tables below)
+  std::vector<int> count_, lastTree_;  // per (depth, frequent label): trees seen, last tree seen
+  std::vector<size_t> touched_;
   std::vector<Level> levels_;
   SlotIndex index_;
   MineResult out_;
@@ -156,14 +174,51 @@ class Miner {
         freqIdx_[l] = nf_++;
         freqLabel_.push_back(l);
       }
+    nodeF_.assign(n, -1);
+    for (int v = 0; v < n; ++v) nodeF_[v] = freqIdx_[f_.label[v]];
+    preparePairs(depth);
     // a pattern never has more nodes than the largest tree, nor a rightmost path longer than the deepest
     const int levels = std::min(maxTree, p_.maxSize > 0 ? p_.maxSize : maxTree) + 1;
     levels_.resize(static_cast<size_t>(levels));
     index_.init(maxDepth + 1, std::max(nf_, 1));
+    const int64_t cells = static_cast<int64_t>(maxDepth + 1) * std::max(nf_, 1);
+    twoPass_ = cells <= (int64_t(1) << 22);
+    if (twoPass_) {
+      count_.assign(static_cast<size_t>(cells), 0);
+      lastTree_.assign(static_cast<size_t>(cells), -1);
+    }
   }
 
-  /** Appends an occurrence to extension (d, fi): the first `keep` entries of `row`, then v. */
-  void add(Level& lv, int d, int fi, const int* row, int keep, int v) {
+  /** Frequent two-node patterns (a over b: an ancestor for embedded, the parent for induced mining), used to
+   *  prune the labels that may attach below a pattern's last node. Skipped when the table or the count of
+   *  ancestor pairs would be large (many frequent labels, very deep trees): mining is then unpruned. */
+  void preparePairs(const std::vector<int>& depth) {
+    const int n = f_.nodes();
+    int64_t work = 0;
+    for (int v = 0; v < n; ++v) work += p_.induced ? 1 : depth[v];
+    prune_ = nf_ > 0 && nf_ <= 1024 && work <= 200000000LL;
+    if (!prune_) return;
+    const size_t cells = static_cast<size_t>(nf_) * nf_;
+    std::vector<int> count(cells, 0), last(cells, -1);
+    for (int v = 0; v < n; ++v) {
+      const int b = nodeF_[v];
+      if (b < 0) continue;
+      for (int u = f_.parent[v]; u >= 0; u = p_.induced ? -1 : f_.parent[u]) {
+        const int a = nodeF_[u];
+        if (a < 0) continue;
+        const size_t c = static_cast<size_t>(a) * nf_ + b;
+        if (last[c] != treeOf_[v]) {
+          last[c] = treeOf_[v];
+          ++count[c];
+        }
+      }
+    }
+    pairOk_.assign(cells, 0);
+    for (size_t c = 0; c < cells; ++c) pairOk_[c] = count[c] >= p_.minSupport;
+  }
+
+  /** Appends an occurrence in tree t to extension (d, fi): the first `keep` entries of `row`, then v. */
+  void add(Level& lv, int d, int fi, const int* row, int keep, int v, int t) {
     int slot = index_.get(d, fi);
     if (slot < 0) {
       slot = static_cast<int>(lv.used);
@@ -178,9 +233,11 @@ class Miner {
       index_.set(d, fi, slot);
     }
     Bucket& b = lv.buckets[static_cast<size_t>(slot)];
-    if (keep > 0) b.rows.insert(b.rows.end(), row, row + keep);
-    b.rows.push_back(v);
-    const int t = treeOf_[v];
+    const size_t at = b.rows.size();
+    b.rows.resize(at + static_cast<size_t>(keep) + 1);
+    int* out = b.rows.data() + at;
+    for (int j = 0; j < keep; ++j) out[j] = row[j];
+    out[keep] = v;
     if (t != b.lastTree) {
       b.lastTree = t;
       ++b.support;
@@ -224,22 +281,24 @@ class Miner {
     return true;
   }
 
-  /** Extends the pattern (code, rightmost path rm as pattern-node indices, size) whose occurrences are
-   *  `rows` (stride: size when recording embeddings, else rm.size()). */
-  void grow(const std::vector<int>& code, const std::vector<int>& rm, int size, const std::vector<int>& rows,
-            int stride) {
-    if (size >= kMaxRecursion)
-      throw std::invalid_argument("a frequent pattern grew past " + std::to_string(kMaxRecursion) +
-                                  " nodes: set maxSize or raise minSupport");
-    if (static_cast<size_t>(size) >= levels_.size()) return;
-    Level& lv = levels_[static_cast<size_t>(size)];
-    lv.used = 0;
+  /** Calls visit(d, fi, row, keep, v, tree) for every extension of the occurrences `rows` (stride as in
+   *  grow) by a node v with frequent label fi attached at rightmost-path depth d for which ok[d * nf + fi]
+   *  holds (all when ok is null); `keep` is how much of the row the new occurrence keeps. */
+  template <typename Visit>
+  void scan(Level& lv, const std::vector<int>& rm, const std::vector<int>& rows, int stride, const char* ok,
+            Visit&& visit) {
     const int k = static_cast<int>(rm.size());
     lv.minLo.assign(static_cast<size_t>(k), 0);
+    // the depths where some label may attach (all when ok is null); the deepest such depth
+    lv.anyOk.assign(static_cast<size_t>(k), ok == nullptr ? 1 : 0);
+    if (ok != nullptr)
+      for (int d = 0; d < k; ++d)
+        for (int f = 0; f < nf_ && !lv.anyOk[d]; ++f) lv.anyOk[d] = ok[static_cast<size_t>(d) * nf_ + f];
     const int* prev = nullptr;
     const size_t n = rows.size();
     for (size_t i = 0; i < n; i += static_cast<size_t>(stride)) {
       const int* row = rows.data() + i;
+      const int t = treeOf_[row[0]];
       int c = 0;  // rows agree on their first c rightmost-path images (rightmost-path mode only)
       if (!full_ && prev != nullptr)
         while (c < k && row[c] == prev[c]) ++c;
@@ -249,7 +308,7 @@ class Miner {
         const int lo = d == k - 1 ? x + 1 : scopeEnd_[full_ ? row[rm[d + 1]] : row[d + 1]] + 1;
         int top = hi;
         if (!full_) {
-          // rows sharing images 0..d attach at d to suffixes of the same range: add only what is new
+          // rows sharing images 0..d attach at d to suffixes of the same range: visit only what is new
           if (d < c) {
             top = std::min(hi, lv.minLo[d] - 1);
             lv.minLo[d] = std::min(lv.minLo[d], lo);
@@ -257,22 +316,68 @@ class Miner {
             lv.minLo[d] = lo;
           }
         }
+        if (!lv.anyOk[d]) continue;
         const int keep = full_ ? stride : d + 1;
+        const char* okd = ok != nullptr ? ok + static_cast<size_t>(d) * nf_ : nullptr;
         if (p_.induced) {
           for (int v = lo; v <= top; v = scopeEnd_[v] + 1) {
-            const int fi = freqIdx_[f_.label[v]];
-            if (fi >= 0) add(lv, d, fi, row, keep, v);
+            const int fi = nodeF_[v];
+            if (fi >= 0 && (okd == nullptr || okd[fi])) visit(d, fi, row, keep, v, t);
           }
         } else {
           for (int v = lo; v <= top; ++v) {
-            const int fi = freqIdx_[f_.label[v]];
-            if (fi >= 0) add(lv, d, fi, row, keep, v);
+            const int fi = nodeF_[v];
+            if (fi >= 0 && (okd == nullptr || okd[fi])) visit(d, fi, row, keep, v, t);
           }
         }
       }
       prev = row;
     }
-    sortLevel(lv, k);
+  }
+
+  /** Extends the pattern (code, rightmost path rm as pattern-node indices, size) whose occurrences are
+   *  `rows` (stride: size when recording embeddings, else rm.size()). With small label tables the
+   *  extensions are counted first and only the frequent ones collect their occurrences. */
+  void grow(const std::vector<int>& code, const std::vector<int>& rm, int size, const std::vector<int>& rows,
+            int stride) {
+    if (size >= kMaxRecursion)
+      throw std::invalid_argument("a frequent pattern grew past " + std::to_string(kMaxRecursion) +
+                                  " nodes: set maxSize or raise minSupport");
+    if (static_cast<size_t>(size) >= levels_.size()) return;
+    Level& lv = levels_[static_cast<size_t>(size)];
+    lv.used = 0;
+    const int k = static_cast<int>(rm.size());
+    const char* allowed = prune_ ? lv.allowed.data() : nullptr;
+    if (twoPass_) {
+      touched_.clear();
+      scan(lv, rm, rows, stride, allowed, [this](int d, int fi, const int*, int, int, int t) {
+        const size_t cell = static_cast<size_t>(d) * nf_ + fi;
+        if (lastTree_[cell] != t) {
+          if (lastTree_[cell] < 0) touched_.push_back(cell);
+          lastTree_[cell] = t;
+          ++count_[cell];
+        }
+      });
+      lv.frequent.assign(static_cast<size_t>(k) * nf_, 0);
+      for (size_t cell : touched_) {
+        if (count_[cell] >= p_.minSupport) lv.frequent[cell] = 1;
+        count_[cell] = 0;
+        lastTree_[cell] = -1;
+      }
+      scan(lv, rm, rows, stride, lv.frequent.data(),
+           [this, &lv](int d, int fi, const int* row, int keep, int v, int t) { add(lv, d, fi, row, keep, v, t); });
+      sortLevel(lv, k);
+    } else {
+      scan(lv, rm, rows, stride, allowed,
+           [this, &lv](int d, int fi, const int* row, int keep, int v, int t) { add(lv, d, fi, row, keep, v, t); });
+      sortLevel(lv, k);
+      if (prune_) {
+        lv.frequent.assign(static_cast<size_t>(k) * nf_, 0);
+        for (size_t i = 0; i < lv.used; ++i)
+          if (lv.buckets[i].support >= p_.minSupport)
+            lv.frequent[static_cast<size_t>(lv.buckets[i].d) * nf_ + lv.buckets[i].f] = 1;
+      }
+    }
     std::vector<int> childCode, childRm;
     for (size_t i = 0; i < lv.used && !stop_; ++i) {
       Bucket& b = lv.buckets[i];
@@ -281,9 +386,16 @@ class Miner {
       for (int up = k - 1; up > b.d; --up) childCode.push_back(-1);
       childCode.push_back(freqLabel_[b.f]);
       if (!emit(childCode, size + 1, b)) break;
-      if (p_.maxSize == 0 || size + 1 < p_.maxSize) {
+      if ((p_.maxSize == 0 || size + 1 < p_.maxSize) && static_cast<size_t>(size + 1) < levels_.size()) {
         childRm.assign(rm.begin(), rm.begin() + b.d + 1);
         childRm.push_back(size);
+        if (prune_) {
+          // P + (d, x) + (d', y) without x is P + (d', y) for d' <= d; below x, the pair (x, y) must be frequent
+          Level& next = levels_[static_cast<size_t>(size + 1)];
+          next.allowed.assign(lv.frequent.begin(), lv.frequent.begin() + static_cast<long>(b.d + 1) * nf_);
+          next.allowed.insert(next.allowed.end(), pairOk_.begin() + static_cast<long>(b.f) * nf_,
+                              pairOk_.begin() + static_cast<long>(b.f + 1) * nf_);
+        }
         grow(childCode, childRm, size + 1, b.rows, full_ ? size + 1 : b.d + 2);
       }
     }
