@@ -1,0 +1,197 @@
+"""Autocompletion while teaching (thesis §4.2.2, Algorithm 2, Autocomplete).
+
+After each step the user adds, the candidate proposals *props* are updated: those whose next vertex is
+not the new step are deleted, and one is added for every GIG that starts with it. A candidate matches
+the last steps of the partial task against the first vertices of a GIG in its preorder (same label,
+same parent, same edge kind, and the GIG's grounded parameters equal to what the user gave). When at
+least τ of one or more candidates' GIGs matches, the largest such GIG is proposed (ties broken by a
+seeded random choice). A rejected proposal is not made again for the same steps.
+
+GIGs are kept in a trie of their preorder sequences, so a step costs time in the number of live
+candidates (the depth of the trie), not in the size of the library.
+
+Example::
+
+    ac = Autocompleter(library, tau=0.3, random_state=0)
+    builder = TaskBuilder("new")
+    builder.step("display_message", {"text": "Hello"})
+    proposal = ac.observe(builder)        # None, or a Proposal(gig, matched, ...)
+    if proposal:
+        ref = ac.accept(proposal, builder, proposal.suggestion)
+"""
+from __future__ import annotations
+
+import random
+from dataclasses import dataclass, field
+from typing import Any, Callable, Mapping
+
+from knowbot.tasks.builder import TaskBuilder
+from knowbot.tasks.generalize import GIG, TaskLibrary
+
+
+@dataclass
+class _Node:
+    children: dict[tuple[str, int, str], "_Node"] = field(default_factory=dict)
+    gigs: list[GIG] = field(default_factory=list)  # the GIGs through this node, largest first
+
+
+@dataclass
+class _Candidate:
+    node: _Node
+    vertices: list[int]  # partial-task vertices matched to the GIG's first len() positions
+
+
+@dataclass(frozen=True)
+class Proposal:
+    """A proposed completion.
+
+    Attributes:
+        gig: the generalised task.
+        vertices: the partial task's vertices that match its first ``matched`` vertices.
+        similarity: matched / gig.size (>= τ).
+        suggestion: initial values of the open parameters, sampled from their distributions (the user's
+            values for those already taught).
+    """
+    gig: GIG
+    vertices: tuple[int, ...]
+    similarity: float
+    suggestion: Mapping[str, Any]
+
+    @property
+    def matched(self) -> int:
+        return len(self.vertices)
+
+    @property
+    def remaining(self) -> int:
+        """The steps the proposal saves if it is accepted."""
+        return self.gig.size - len(self.vertices)
+
+
+class Autocompleter:
+    """Algorithm 2 over a task library.
+
+    Args:
+        library: the GIGs (re-indexed whenever the library changes).
+        tau: τ, the share of a GIG that must match before it is proposed (0 < τ <= 1).
+        random_state: seed (or ``random.Random``) for tie breaks and parameter suggestions.
+    """
+
+    def __init__(self, library: TaskLibrary, *, tau: float = 0.3, random_state: int | random.Random | None = None
+                 ) -> None:
+        if not 0 < tau <= 1:
+            raise ValueError(f"tau is in (0, 1], not {tau}")
+        self.library = library
+        self.tau = tau
+        self.rng = random_state if isinstance(random_state, random.Random) else random.Random(random_state)
+        self._version = -1
+        self._root = _Node()
+        self.reset()
+
+    def reset(self) -> None:
+        """Starts a new partial task: no candidates, nothing rejected."""
+        self.props: list[_Candidate] = []
+        self._rejected: set[tuple[int, str]] = set()
+        self._seen = 0
+
+    def _index(self) -> None:
+        if self._version == self.library.version:
+            return
+        root = _Node()
+        for g in self.library.gigs_:
+            node = root
+            for _vid, label, parent, kind in g.order:
+                node = node.children.setdefault((label, parent, kind), _Node())
+                node.gigs.append(g)
+        stack = [root]
+        while stack:
+            n = stack.pop()
+            n.gigs.sort(key=lambda g: -g.size)
+            stack.extend(n.children.values())
+        self._root = root
+        self._version = self.library.version
+        self.props = []
+
+    def observe(self, partial: TaskBuilder, admissible: Callable[[Proposal], bool] | None = None
+                ) -> Proposal | None:
+        """To call after each step added to ``partial``: updates the candidates with its last vertex and
+        returns the proposal to make, if any. ``admissible`` (for experiments: an oracle that knows the
+        task) restricts the candidates that may be proposed."""
+        self._index()
+        if not partial.order or len(partial.order) == self._seen:
+            return None
+        self._seen = len(partial.order)
+        vertex, slot = partial.last()
+        parent = slot[0] if slot else None
+        kind = slot[1] if slot else ""
+        kept = []
+        for c in self.props:  # deleteNotMatching
+            pos = c.vertices.index(parent) if parent in c.vertices else None
+            child = c.node.children.get((vertex.label, pos, kind)) if pos is not None else None
+            if child is not None:
+                c.node = child
+                c.vertices.append(vertex.id)
+                kept.append(c)
+        start = self._root.children.get((vertex.label, -1, ""))  # addNewMatching
+        if start is not None:
+            kept.append(_Candidate(start, [vertex.id]))
+        self.props = kept
+        return self._best(partial, admissible)
+
+    def _best(self, partial: TaskBuilder, admissible: Callable[[Proposal], bool] | None = None
+              ) -> Proposal | None:
+        """bestMatch: the largest GIG among the candidates, the one matched furthest among equally large
+        ones, ties broken at random; proposed when at least τ of it matches. A larger candidate below τ
+        holds back a smaller one above it."""
+        best: list[tuple[_Candidate, GIG]] = []
+        top = (0, 0)  # (size, matched) of the best so far
+        for c in self.props:
+            k = len(c.vertices)
+            for g in c.node.gigs:  # largest first
+                if (g.size, k) < top:
+                    break
+                if g.size <= k or (c.vertices[0], g.name) in self._rejected:
+                    continue
+                if not self._consistent(g, c.vertices, partial) or not partial.can_replace(c.vertices):
+                    continue
+                if admissible is not None and not (k >= self.tau * g.size - 1e-9 and admissible(
+                        Proposal(g, tuple(c.vertices), k / g.size, {}))):
+                    continue
+                if (g.size, k) > top:
+                    best, top = [], (g.size, k)
+                best.append((c, g))
+        if not best:
+            return None
+        c, g = best[0] if len(best) == 1 else self.rng.choice(best)
+        if len(c.vertices) < self.tau * g.size - 1e-9:
+            return None
+        suggestion = g.suggest(self.rng)
+        for j, vid in enumerate(c.vertices):  # already taught: the user's own values
+            v = partial.vertices[vid]
+            for p in g.open_params:
+                if p.vertex == j + 1 and p.name in v.params:
+                    suggestion[p.key] = v.params[p.name]
+        return Proposal(g, tuple(c.vertices), len(c.vertices) / g.size, suggestion)
+
+    @staticmethod
+    def _consistent(g: GIG, vertices: list[int], partial: TaskBuilder) -> bool:
+        for j, vid in enumerate(vertices):
+            v = partial.vertices[vid]
+            for name, value in v.params.items():
+                grounded, gv = g.grounded_value(j + 1, name)
+                if grounded and gv != value:
+                    return False
+        return True
+
+    def reject(self, proposal: Proposal) -> None:
+        """The user declined: the same GIG is not proposed again for the same steps."""
+        self._rejected.add((proposal.vertices[0], proposal.gig.name))
+
+    def accept(self, proposal: Proposal, partial: TaskBuilder, bindings: Mapping[str, Any]) -> int:
+        """Replaces the matched steps by one Reference to the GIG with ``bindings`` (its open parameters);
+        returns the Reference's vertex id. The candidates start afresh."""
+        g = proposal.gig
+        g.check_bindings(bindings, self.library.catalogue)
+        rid = partial.replace(list(proposal.vertices), g.name, dict(bindings))
+        self.props = []
+        self._seen = len(partial.order)
+        return rid

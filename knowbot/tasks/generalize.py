@@ -1,0 +1,647 @@
+"""Generalised Instruction Graphs and the task library (thesis §4.2.2, Algorithm 1, GeneralizeTasks).
+
+A GIG is a task fragment whose parameters are either grounded (one value) or open, with a distribution
+over the values seen. ``TaskLibrary`` keeps the taught tasks and their GIGs: every task added updates it
+(incremental GeneralizeTasks, the library unioned with the previous one):
+
+1. each task becomes a tree (``to_tree``) and the forest is mined for ordered *induced* subtrees contained
+   in at least ``support`` tasks (induced, so that a pattern is a connected fragment that can be copied);
+2. patterns that are not executable are dropped: a fragment is executable when it is entered only through
+   its root and leaves to a single vertex (or the task's end), so no conditional or loop in it is
+   incomplete and one Reference vertex can stand for it;
+3. patterns shorter than ``min_length`` vertices are dropped; every full task is (re)added as a pattern;
+4. each pattern's GIG copies the fragment from the first task containing it (the vertices and edges of
+   the uGIG); its occurrences of the same shape give each parameter's values: a parameter is grounded
+   when one value makes at least ``ground_threshold`` of at least ``min_observations`` observations,
+   otherwise it stays open with the empirical distribution of its values.
+
+Example::
+
+    lib = TaskLibrary(Catalogue.load(), support=2, min_length=2)
+    for task in load_tasks(SETS / "s_d.json"):
+        lib.add(task)
+    print(len(lib.gigs_), lib.gigs_[0].name, [p.key for p in lib.gigs_[0].open_params])
+"""
+from __future__ import annotations
+
+import itertools
+import json
+import random
+from collections import Counter
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Iterable, Mapping, Sequence
+
+from knowbot.errors import KnowbotError
+from knowbot.tasks.catalogue import Catalogue
+from knowbot.tasks.graph import (EDGE_KINDS, Edge, InstructionGraph, InstructionType, Vertex, check_reference_cycles,
+                                 validate_tasks)
+from knowbot.tasks.trees import Forest, LabelIndex, TaskTree, induced_occurrences, mine, to_tree
+
+END = -1  # the exit target "end of the task"
+
+
+@dataclass(frozen=True)
+class ParamDistribution:
+    """An empirical distribution over the values a parameter took."""
+    values: tuple[Any, ...]
+    probs: tuple[float, ...]
+
+    @classmethod
+    def from_counts(cls, counts: Counter) -> "ParamDistribution":
+        """From value counts: the values most frequent first (ties in the order they were first seen)."""
+        items = counts.most_common()
+        total = sum(c for _, c in items)
+        return cls(tuple(v for v, _ in items), tuple(c / total for _, c in items))
+
+    def sample(self, rng: random.Random) -> Any:
+        return rng.choices(self.values, weights=self.probs)[0]
+
+    def mode(self) -> Any:
+        return self.values[0]
+
+    def to_dict(self) -> list[list[Any]]:
+        return [[v, round(p, 6)] for v, p in zip(self.values, self.probs)]
+
+
+@dataclass(frozen=True)
+class GeneralParam:
+    """One parameter of a GIG vertex: grounded to ``value``, or open with ``distribution``."""
+    vertex: int
+    name: str
+    type: str
+    grounded: bool
+    value: Any
+    distribution: ParamDistribution
+
+    @property
+    def key(self) -> str:
+        """How a Reference binds it: ``"<vertex>.<parameter>"``."""
+        return f"{self.vertex}.{self.name}"
+
+
+@dataclass
+class GIG:
+    """A Generalised Instruction Graph: ⟨id, InstructionType, GeneralAction⟨f, P, Φ⟩⟩ vertices.
+
+    Attributes:
+        name: ``GIG_<n>`` in order of creation (stable while the library grows).
+        pattern: the tree pattern's code with labels (its identity in the library).
+        graph: the fragment, vertex ids 1..size in preorder; open parameters are left out of the
+            vertices' params (``instantiate`` fills them).
+        exits: the out-edges (vertex, kind) that leave the fragment: after a Reference to this GIG, they
+            lead to the Reference's successor.
+        params: every parameter of every vertex, grounded or open.
+        order: per vertex in preorder: (vertex id, label, parent's preorder position or -1, edge kind).
+        support: number of tasks containing the fragment; occurrences: those used for the parameters.
+        tasks: names of the tasks it was found in; full: it is a whole task.
+    """
+    name: str
+    pattern: str
+    graph: InstructionGraph
+    exits: tuple[tuple[int, str], ...]
+    params: tuple[GeneralParam, ...]
+    order: tuple[tuple[int, str, int, str], ...]
+    support: int
+    occurrences: int
+    tasks: tuple[str, ...]
+    full: bool = False
+    _by_key: dict[str, GeneralParam] = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        self._by_key = {p.key: p for p in self.params}
+
+    @property
+    def size(self) -> int:
+        return len(self.graph)
+
+    @property
+    def open_params(self) -> list[GeneralParam]:
+        return [p for p in self.params if not p.grounded]
+
+    def grounded_value(self, vertex: int, name: str) -> tuple[bool, Any]:
+        p = self._by_key.get(f"{vertex}.{name}")
+        return (True, p.value) if p is not None and p.grounded else (False, None)
+
+    def references(self) -> set[str]:
+        return set()
+
+    def suggest(self, rng: random.Random) -> dict[str, Any]:
+        """Initial values for the open parameters, sampled from their distributions."""
+        return {p.key: p.distribution.sample(rng) for p in self.open_params}
+
+    def check_bindings(self, params: Mapping[str, Any], catalogue: Catalogue | None) -> None:
+        """A Reference binds exactly the open parameters, each to a value of its type."""
+        want = {p.key: p for p in self.open_params}
+        missing = sorted(set(want) - set(params))
+        if missing:
+            raise KnowbotError(f"the reference to {self.name} does not bind {', '.join(missing)}")
+        extra = sorted(set(params) - set(want))
+        if extra:
+            raise KnowbotError(f"{self.name} has no open parameter {', '.join(extra)} (open: "
+                               f"{', '.join(sorted(want)) or 'none'})")
+        if catalogue is not None:
+            for k, v in params.items():
+                t = catalogue.types.get(want[k].type)
+                prob = t.problem(v) if t is not None else None
+                if prob:
+                    raise KnowbotError(f"{self.name}: {k}: {prob}")
+
+    def instantiate(self, bindings: Mapping[str, Any] | None = None, catalogue: Catalogue | None = None,
+                    name: str | None = None) -> InstructionGraph:
+        """An IG of this GIG with its open parameters bound. \\raises KnowbotError on missing or bad values."""
+        bindings = dict(bindings or {})
+        self.check_bindings(bindings, catalogue)
+        verts = []
+        for v in self.graph.vertices:
+            params = dict(v.params)
+            for p in self.params:
+                if p.vertex == v.id and not p.grounded:
+                    params[p.name] = bindings[p.key]
+            verts.append(Vertex(v.id, v.type, v.action, params))
+        return InstructionGraph(name or self.name, verts, list(self.graph.edges), self.graph.initial,
+                                self.graph.robot)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "pattern": self.pattern, "size": self.size, "support": self.support,
+                "occurrences": self.occurrences, "full": self.full, "tasks": list(self.tasks),
+                "graph": self.graph.to_dict(), "exits": [list(e) for e in self.exits],
+                "params": [{"key": p.key, "type": p.type, "grounded": p.grounded,
+                            **({"value": p.value} if p.grounded else {}),
+                            "distribution": p.distribution.to_dict()} for p in self.params]}
+
+
+# ---- fragments of tasks -----------------------------------------------------------------------------------
+def task_exits(ig: InstructionGraph, vid: int) -> list[str]:
+    """The out-slots of a vertex that end the task (a next-type vertex without a successor)."""
+    v = ig.vertex(vid)
+    if EDGE_KINDS[v.type] == ("next",) and not ig.successors(vid):
+        return ["next"]
+    return []
+
+
+class _TaskInfo:
+    """A task as the library uses it: its tree and, per vertex, predecessors, successors and end slots."""
+
+    def __init__(self, ig: InstructionGraph) -> None:
+        self.ig = ig
+        self.tree = to_tree(ig)
+        self.preds = {v.id: tuple(e.src for e in ig.predecessors(v.id)) for v in ig.vertices}
+        self.succs = {v.id: tuple((e.dst, e.kind) for e in ig.successors(v.id)) for v in ig.vertices}
+        self.ends = {v.id: tuple(task_exits(ig, v.id)) for v in ig.vertices}
+        self.refs = {v.id for v in ig.vertices if v.type is InstructionType.REFERENCE}
+
+
+@dataclass(frozen=True)
+class Fragment:
+    """An occurrence of a pattern in a task: its vertices in pattern preorder, and how it connects.
+
+    ``shape`` is the internal edges and the exits in preorder positions: occurrences of one shape are
+    copies of the same graph. ``executable``: entered only through its first vertex and left towards a
+    single target (one vertex, or the task's end), without References."""
+    task: int
+    vertices: tuple[int, ...]
+    executable: bool
+    shape: tuple
+    exits: tuple[tuple[int, str], ...]  # (preorder position, kind)
+
+
+def _fragment(info: _TaskInfo, task: int, vertices: Sequence[int]) -> Fragment:
+    pos = {v: k for k, v in enumerate(vertices)}
+    executable = not any(v in info.refs for v in vertices)
+    internal = []
+    exits = []
+    targets: set[int] = set()
+    for k, v in enumerate(vertices):
+        if k and executable and any(u not in pos for u in info.preds[v]):
+            executable = False  # entered from outside other than at the root
+        for dst, kind in info.succs[v]:
+            j = pos.get(dst)
+            if j is None:
+                exits.append((k, kind))
+                targets.add(dst)
+            else:
+                internal.append((k, j, kind))
+        for kind in info.ends[v]:
+            exits.append((k, kind))
+            targets.add(END)
+    exits.sort()
+    return Fragment(task, tuple(vertices), executable and len(targets) <= 1, (tuple(sorted(internal)), tuple(exits)),
+                    tuple(exits))
+
+
+def fragment(ig: InstructionGraph, vertices: Sequence[int]) -> Fragment:
+    """Describes the fragment ``vertices`` (in pattern preorder) of ``ig``."""
+    return _fragment(_TaskInfo(ig), 0, vertices)
+
+
+def copy_fragment(ig: InstructionGraph, frag: Fragment, name: str) -> InstructionGraph:
+    """The uGIG's graph: the fragment's vertices renumbered 1..n in pattern preorder, its internal edges."""
+    new = {v: k + 1 for k, v in enumerate(frag.vertices)}
+    verts = [ig.vertex(v).with_id(new[v]) for v in frag.vertices]
+    edges = [Edge(new[e.src], new[e.dst], e.kind) for v in frag.vertices for e in ig.successors(v) if e.dst in new]
+    return InstructionGraph(name, verts, edges, 1, ig.robot)
+
+
+@dataclass
+class _PatternState:
+    """What the library knows of one tree pattern: its executable occurrences by shape, and per shape
+    the values each parameter took."""
+    key: str
+    tree: TaskTree
+    full: bool = False
+    frags: dict[tuple, list[Fragment]] = field(default_factory=dict)
+    counts: dict[tuple, dict[tuple[int, str], Counter]] = field(default_factory=dict)
+    tasks: set[int] = field(default_factory=set)
+    graphs: dict[tuple, Any] = field(default_factory=dict)  # shape -> (uGIG graph, order) or None
+    gig: "GIG | None" = None
+
+
+# ---- the library ----------------------------------------------------------------------------------------
+class TaskLibrary:
+    """The taught tasks and their generalisations (GIGs), updated incrementally.
+
+    Args:
+        catalogue: the robot's primitives (tasks are validated against it; parameter types come from it).
+        support: σ, the number of tasks a fragment must occur in (>= 1; the thesis uses 2).
+        min_length: L, the fewest vertices a mined fragment may have (full tasks are kept whatever their size).
+        ground_threshold: a parameter is grounded when one value makes at least this share of its
+            observations (0 < threshold <= 1) ...
+        min_observations: ... and there are at least this many observations (a single task grounds nothing).
+        max_patterns: a bound on the mined patterns (a library whose mining exceeds it raises KnowbotError).
+
+    Learned state (scikit-learn style): ``tasks_`` (the tasks as added, References expanded),
+    ``gigs_`` (in order of creation).
+    """
+
+    def __init__(self, catalogue: Catalogue | None = None, *, support: int = 2, min_length: int = 2,
+                 ground_threshold: float = 0.8, min_observations: int = 2, max_patterns: int = 200_000) -> None:
+        if support < 1:
+            raise KnowbotError(f"the support σ is >= 1, not {support}")
+        if min_length < 1:
+            raise KnowbotError(f"the minimum length L is >= 1, not {min_length}")
+        if not 0 < ground_threshold <= 1:
+            raise KnowbotError(f"the grounding threshold is in (0, 1], not {ground_threshold}")
+        self.catalogue = catalogue
+        self.support = support
+        self.min_length = min_length
+        self.ground_threshold = ground_threshold
+        self.min_observations = min_observations
+        self.max_patterns = max_patterns
+        self._reset()
+
+    def _reset(self) -> None:
+        self.tasks_: list[InstructionGraph] = []
+        self.gigs_: list[GIG] = []
+        self._info: list[_TaskInfo] = []
+        self._labels = LabelIndex()
+        self._forest = Forest.from_codes([])
+        self._states: dict[str, _PatternState] = {}
+        self._by_name: dict[str, GIG] = {}
+        self._counter = itertools.count(1)
+        self._ptypes: dict[tuple[str, str], str] = {}
+        self.version = 0
+
+    # ---- access ----------------------------------------------------------------------------------
+    def __len__(self) -> int:
+        return len(self.gigs_)
+
+    def gig(self, name: str) -> GIG:
+        g = self._by_name.get(name)
+        if g is None:
+            raise KnowbotError(f"the library has no GIG {name!r}")
+        return g
+
+    def task(self, name: str) -> InstructionGraph:
+        for t in self.tasks_:
+            if t.name == name:
+                return t
+        raise KnowbotError(f"the library has no task {name!r}")
+
+    def targets(self) -> dict[str, Any]:
+        """Every name a Reference may use: the GIGs and the tasks."""
+        out: dict[str, Any] = {t.name: t for t in self.tasks_}
+        out.update(self._by_name)
+        return out
+
+    # ---- learning --------------------------------------------------------------------------------
+    def fit(self, tasks: Iterable[InstructionGraph]) -> "TaskLibrary":
+        """GeneralizeTasks over ``tasks`` from an empty library (one mining of the whole forest); returns self.
+        \raises KnowbotError when a task is invalid."""
+        self._reset()
+        for t in tasks:
+            self._append(t)
+        self._rebuild()
+        return self
+
+    def _rebuild(self) -> None:
+        """Mines the whole forest once and creates every GIG (batch GeneralizeTasks)."""
+        if self.tasks_:
+            self._mine(None)
+            for tid in range(len(self.tasks_)):
+                self._add_full(tid)
+            self._publish()
+
+    def add(self, task: InstructionGraph) -> list[GIG]:
+        """Adds a taught task (its References expanded first) and updates the library: the patterns that
+        occur in the new task are mined again, and their GIGs updated or created. Returns those GIGs.
+        \raises KnowbotError when the task is invalid or its name is taken."""
+        tid = self._append(task)
+        changed = self._mine(tid)
+        changed |= self._add_full(tid)
+        return self._publish(changed)
+
+    def _append(self, task: InstructionGraph) -> int:
+        if any(t.name == task.name for t in self.tasks_):
+            raise KnowbotError(f"the library already has a task called {task.name!r}")
+        validate_tasks([task], self.catalogue, self.targets())
+        inst = expand_references(task, self.targets()) if task.references() else task
+        inst.validate(self.catalogue)
+        info = _TaskInfo(inst)
+        tid = len(self.tasks_)
+        self.tasks_.append(inst)
+        self._info.append(info)
+        self._forest._f.add_code(info.tree.code(self._labels), tid)
+        return tid
+
+    def _mine(self, focus: int | None) -> set[str]:
+        """Mines the forest (only the patterns occurring in tree ``focus`` when given) and folds the new
+        occurrences into the pattern states. Returns the keys that changed."""
+        try:
+            raw, truncated = _core_mine(self._forest, self.support, self.max_patterns,
+                                        -1 if focus is None else focus)
+        except ValueError as e:
+            raise KnowbotError(str(e)) from None
+        if truncated:
+            raise KnowbotError(f"mining the library found more than {self.max_patterns} patterns: raise the "
+                               "support or max_patterns")
+        starts = self._forest.starts
+        changed: set[str] = set()
+        for code, size, _sup, _trees, emb in raw:
+            if size < self.min_length:
+                continue
+            tree = TaskTree.from_code(code, self._labels)
+            key = tree.text()
+            st = self._states.get(key)
+            rows = emb.reshape(-1, size)
+            tids = starts.searchsorted(rows[:, 0], side="right") - 1
+            if st is None:
+                st = self._states[key] = _PatternState(key, tree)
+                pick = range(len(rows))
+            else:
+                pick = [i for i in range(len(rows)) if tids[i] == focus]
+            occ = [(int(tids[i]), [int(x) - int(starts[tids[i]]) for x in rows[i]]) for i in pick]
+            if self._fold(st, occ):
+                changed.add(key)
+        return changed
+
+    def _add_full(self, tid: int) -> set[str]:
+        """add_full_igs: the whole task ``tid`` is a pattern whatever its support and length; and the
+        whole earlier tasks it contains gain an occurrence (when mining did not already count it)."""
+        changed: set[str] = set()
+        new = self._info[tid].tree
+        key = new.text()
+        st = self._states.get(key)
+        if st is None:
+            st = self._states[key] = _PatternState(key, TaskTree(new.labels, new.parents))
+            occ = [(t, list(o)) for t, info in enumerate(self._info) if len(info.tree) >= len(new)
+                   for o in induced_occurrences(st.tree, info.tree)]
+            self._fold(st, occ)
+        st.full = True
+        changed.add(key)
+        if self.support > 2:  # with σ <= 2 mining already found every earlier task the new one contains
+            for okey, ost in self._states.items():
+                if ost.full and okey != key and len(ost.tree) <= len(new) and tid not in ost.tasks:
+                    occ = [(tid, list(o)) for o in induced_occurrences(ost.tree, new)]
+                    if occ and self._fold(ost, occ):
+                        changed.add(okey)
+        return changed
+
+    def _fold(self, st: _PatternState, occ: list[tuple[int, list[int]]]) -> bool:
+        """Adds occurrences (task, tree nodes) to a pattern state; True when an executable one was added."""
+        added = False
+        for t, nodes in occ:
+            info = self._info[t]
+            f = _fragment(info, t, [info.tree.vertices[n] for n in nodes])
+            if not f.executable:
+                continue
+            added = True
+            st.frags.setdefault(f.shape, []).append(f)
+            st.tasks.add(t)
+            counts = st.counts.setdefault(f.shape, {})
+            for k, vid in enumerate(f.vertices):
+                for pname, value in info.ig.vertex(vid).params.items():
+                    counts.setdefault((k, pname), Counter())[_hashable(value)] += 1
+        return added
+
+    def _publish(self, keys: Iterable[str] | None = None) -> list[GIG]:
+        """(Re)creates the GIGs of the given pattern keys (all when None), in a deterministic order."""
+        todo = sorted(self._states) if keys is None else sorted(keys)
+        out = []
+        for key in todo:
+            g = self._make_gig(self._states[key])
+            if g is not None:
+                out.append(g)
+        self.version += 1
+        return out
+
+    def _make_gig(self, st: _PatternState) -> GIG | None:
+        if not st.frags:
+            return None
+        best = max(len(v) for v in st.frags.values())
+        shape = next(sh for sh, fr in st.frags.items() if len(fr) == best)
+        same = st.frags[shape]
+        rep = same[0]
+        old = st.gig
+        name = old.name if old is not None else None
+        made = st.graphs.get(shape)
+        if made is None:
+            made = st.graphs[shape] = self._ugig(st, rep)
+        graph, order = made
+        if name is None:
+            name = f"GIG_{next(self._counter)}"
+        params = []
+        open_keys = set()
+        counts = st.counts[shape]
+        for k, v in enumerate(graph.vertices):
+            for pname in sorted(v.params):
+                dist = ParamDistribution.from_counts(counts[(k, pname)])
+                total = len(same)
+                grounded = total >= self.min_observations and dist.probs[0] >= self.ground_threshold - 1e-12
+                if not grounded:
+                    open_keys.add((v.id, pname))
+                params.append(GeneralParam(v.id, pname, self._ptype(v, pname), grounded,
+                                           dist.values[0] if grounded else None, dist))
+        verts = [Vertex(v.id, v.type, v.action, {n: x for n, x in v.params.items() if (v.id, n) not in open_keys})
+                 for v in graph.vertices]
+        g = GIG(name, st.key, InstructionGraph(name, verts, graph.edges, 1, graph.robot),
+                tuple((p + 1, kind) for p, kind in rep.exits), tuple(params), order, len(st.tasks), len(same),
+                tuple(dict.fromkeys(self.tasks_[f.task].name for fr in st.frags.values() for f in fr)), st.full)
+        if old is None:
+            self.gigs_.append(g)
+        else:
+            self.gigs_[self.gigs_.index(old)] = g
+        st.gig = g
+        self._by_name[name] = g
+        return g
+
+    def _ugig(self, st: _PatternState, rep: Fragment) -> tuple[InstructionGraph, tuple]:
+        """The uGIG of a representative fragment and its preorder: (vertex, label, parent position, kind)
+        with the kinds of the task tree's edges."""
+        info = self._info[rep.task]
+        graph = copy_fragment(info.ig, rep, "uGIG")
+        node = {v: k for k, v in enumerate(info.tree.vertices)}
+        order = tuple((k + 1, st.tree.labels[k], st.tree.parents[k], info.tree.kinds[node[v]] if k else "")
+                      for k, v in enumerate(rep.vertices))
+        return graph, order
+
+    def _ptype(self, v: Vertex, pname: str) -> str:
+        key = (v.action, pname)
+        t = self._ptypes.get(key)
+        if t is None:
+            t = self.catalogue.param_type(v.action, pname).name if self.catalogue is not None else ""
+            self._ptypes[key] = t
+        return t
+
+    # ---- summaries -------------------------------------------------------------------------------------
+    def closed_count(self) -> int:
+        """How many GIGs no other GIG contains with the same tasks (the rest could go on a small robot)."""
+        by_tasks: dict[tuple[str, ...], list[GIG]] = {}
+        for g in self.gigs_:
+            by_tasks.setdefault(tuple(sorted(g.tasks)), []).append(g)
+        closed = 0
+        for group in by_tasks.values():
+            trees = [(g, TaskTree.from_code(g.pattern.split())) for g in group]
+            for g, t in trees:
+                if not any(h is not g and h.size > g.size and induced_occurrences(t, u) for h, u in trees):
+                    closed += 1
+        return closed
+
+    # ---- files -----------------------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        return {"format": "knowbot-task-library/1",
+                "robot": self.catalogue.robot if self.catalogue else "",
+                "settings": {"support": self.support, "min_length": self.min_length,
+                             "ground_threshold": self.ground_threshold, "min_observations": self.min_observations},
+                "tasks": [t.to_dict() for t in self.tasks_],
+                "gigs": [g.to_dict() for g in self.gigs_]}
+
+    def save(self, path: str | Path) -> Path:
+        """Writes the library (tasks and GIGs) as JSON."""
+        p = Path(path)
+        p.write_text(json.dumps(self.to_dict(), indent=1, default=str) + "\n", encoding="utf-8")
+        return p
+
+    @classmethod
+    def load(cls, path: str | Path, catalogue: Catalogue | None = None) -> "TaskLibrary":
+        """Reads a library: its settings and tasks; the GIGs are regenerated from the tasks (same names).
+        \\raises KnowbotError on a malformed file or an invalid task."""
+        p = Path(path)
+        try:
+            doc = json.loads(p.read_text(encoding="utf-8"))
+        except (OSError, json.JSONDecodeError) as e:
+            raise KnowbotError(f"cannot read the task library ({e})", path=str(p)) from None
+        if not isinstance(doc, dict) or not isinstance(doc.get("tasks", []), list):
+            raise KnowbotError("a task library is an object with 'tasks' (and 'settings', 'gigs')", path=str(p))
+        s = doc.get("settings", {}) or {}
+        bad = set(s) - {"support", "min_length", "ground_threshold", "min_observations"}
+        if bad:
+            raise KnowbotError(f"unknown settings {sorted(bad)}", path=str(p), field="settings")
+        lib = cls(catalogue, **s)
+        tasks = [InstructionGraph.from_dict(d, path=str(p), where=f"tasks[{k}]") for k, d in
+                 enumerate(doc.get("tasks", []))]
+        for k, t in enumerate(tasks):
+            try:
+                lib._append(t)
+            except KnowbotError as e:
+                raise KnowbotError(e.problem, path=str(p), field=f"tasks[{k}] ({t.name})"
+                                   + (f": {e.field}" if e.field else "")) from None
+        lib._rebuild()
+        saved = {g["pattern"]: g["name"] for g in doc.get("gigs", []) if isinstance(g, dict)
+                 and isinstance(g.get("pattern"), str) and isinstance(g.get("name"), str)}
+        if saved:
+            lib._rename(saved)
+        return lib
+
+    def _rename(self, names: Mapping[str, str]) -> None:
+        """Gives the GIGs of the saved patterns their saved names (the others keep fresh, unused ones)."""
+        taken = set(names.values())
+        numbers = [int(n[4:]) for n in taken if n.startswith("GIG_") and n[4:].isdigit()]
+        fresh = itertools.count(max(numbers, default=0) + 1)
+        renamed = []
+        for g in self.gigs_:
+            want = names.get(g.pattern) or (g.name if g.name not in taken else f"GIG_{next(fresh)}")
+            if want != g.name:
+                g = GIG(want, g.pattern, InstructionGraph(want, g.graph.vertices, g.graph.edges, 1, g.graph.robot),
+                        g.exits, g.params, g.order, g.support, g.occurrences, g.tasks, g.full)
+                self._states[g.pattern].gig = g
+            renamed.append(g)
+        self.gigs_ = renamed
+        self._by_name = {g.name: g for g in renamed}
+        numbers = [int(g.name[4:]) for g in renamed if g.name.startswith("GIG_") and g.name[4:].isdigit()]
+        self._counter = itertools.count(max(numbers + [next(fresh) - 1], default=0) + 1)
+        self.version += 1
+
+
+def _core_mine(forest: Forest, support: int, max_patterns: int, focus: int):
+    """The induced patterns with every embedding (the C++ miner's raw output)."""
+    from knowbot._core import tasks
+
+    return tasks.mine(forest._f, support, True, 0, max_patterns, False, True, focus)
+
+
+def generalize_tasks(tasks: Iterable[InstructionGraph], catalogue: Catalogue | None = None, *, support: int = 2,
+                     min_length: int = 2, ground_threshold: float = 0.8) -> list[GIG]:
+    """GeneralizeTasks(IGs, σ, L): the GIGs of a set of tasks (Algorithm 1)."""
+    return TaskLibrary(catalogue, support=support, min_length=min_length,
+                       ground_threshold=ground_threshold).fit(tasks).gigs_
+
+
+def expand_references(ig: InstructionGraph, targets: Mapping[str, Any], *, _depth: int = 0) -> InstructionGraph:
+    """The task with every Reference replaced by the referenced task or instantiated GIG (recursively).
+    \\raises KnowbotError on an unknown name, bad bindings or References that form a cycle."""
+    if _depth > 50:
+        raise KnowbotError("References nest more than 50 deep (a cycle?)")
+    if not ig.references():
+        return ig
+    check_reference_cycles({n: t for n, t in {**targets, ig.name: ig}.items() if hasattr(t, "references")})
+    next_id = itertools.count(max(v.id for v in ig.vertices) + 1)
+    verts: list[Vertex] = []
+    edges: list[Edge] = []
+    entry: dict[int, int] = {}   # reference vertex -> the first vertex of its expansion
+    exits: dict[int, list[tuple[int, str]]] = {}  # reference vertex -> out-slots of its expansion
+    for v in ig.vertices:
+        if v.type is not InstructionType.REFERENCE:
+            verts.append(v)
+            continue
+        target = targets.get(v.action)
+        if target is None:
+            raise KnowbotError(f"vertex {v.id} references an unknown task {v.action!r}")
+        if isinstance(target, GIG):
+            sub = target.instantiate(v.params)
+            slots = list(target.exits)
+        else:
+            target.check_bindings(v.params, None)
+            sub = expand_references(target, targets, _depth=_depth + 1)
+            slots = [(u.id, k) for u in sub.vertices for k in task_exits(sub, u.id)]
+        ren = {u.id: next(next_id) for u in sub.vertices}
+        verts += [u.with_id(ren[u.id]) for u in sub.vertices]
+        edges += [Edge(ren[e.src], ren[e.dst], e.kind) for e in sub.edges]
+        entry[v.id] = ren[sub.initial]
+        exits[v.id] = [(ren[u], k) for u, k in slots]
+    for e in ig.edges:
+        dst = entry.get(e.dst, e.dst)
+        if e.src in exits:
+            edges += [Edge(u, dst, k) for u, k in exits[e.src]]
+        else:
+            edges.append(Edge(e.src, dst, e.kind))
+    out = InstructionGraph(ig.name, verts, edges, entry.get(ig.initial, ig.initial), ig.robot)
+    return expand_references(out, targets, _depth=_depth + 1) if out.references() else out
+
+
+def _hashable(v: Any) -> Any:
+    if isinstance(v, list):
+        return tuple(_hashable(x) for x in v)
+    if isinstance(v, float) and v.is_integer():
+        return int(v)
+    return v
