@@ -16,6 +16,7 @@ from knowbot.errors import KnowbotError
 COMMAND_MODULES: tuple[str, ...] = (
     "kb",
     "pnp",
+    "tasks",
 )
 
 

@@ -21,6 +21,7 @@ Example::
 """
 from __future__ import annotations
 
+import bisect
 import random
 from dataclasses import dataclass, field
 from typing import Any, Callable, Mapping
@@ -29,10 +30,14 @@ from knowbot.tasks.builder import TaskBuilder
 from knowbot.tasks.generalize import GIG, TaskLibrary
 
 
+def _minus_size(entry: Any) -> int:
+    return -entry.size
+
+
 @dataclass
 class _Node:
     children: dict[tuple[str, int, str], "_Node"] = field(default_factory=dict)
-    gigs: list[GIG] = field(default_factory=list)  # the GIGs through this node, largest first
+    gigs: list[Any] = field(default_factory=list)  # library entries through this node, largest first
 
 
 @dataclass
@@ -85,6 +90,7 @@ class Autocompleter:
         self.rng = random_state if isinstance(random_state, random.Random) else random.Random(random_state)
         self._version = -1
         self._root = _Node()
+        self._paths: dict[str, tuple[Any, int, list[_Node]]] = {}
         self.reset()
 
     def reset(self) -> None:
@@ -94,22 +100,37 @@ class Autocompleter:
         self._seen = 0
 
     def _index(self) -> None:
+        """Brings the trie up to date with the library: GIGs whose preorder changed are moved, new ones
+        inserted (the trie holds the library's entries; a GIG is built only when it is considered)."""
         if self._version == self.library.version:
             return
-        root = _Node()
-        for g in self.library.gigs_:
-            node = root
-            for _vid, label, parent, kind in g.order:
+        present = set()
+        for e in self.library.index_entries():
+            present.add(e.name)
+            old = self._paths.get(e.name)
+            if old is not None and old[0] is e and old[1] == e.rev:
+                continue
+            if old is not None:
+                self._remove(old[0], old[2])
+            nodes = []
+            node = self._root
+            for _vid, label, parent, kind in e.order:
                 node = node.children.setdefault((label, parent, kind), _Node())
-                node.gigs.append(g)
-        stack = [root]
-        while stack:
-            n = stack.pop()
-            n.gigs.sort(key=lambda g: -g.size)
-            stack.extend(n.children.values())
-        self._root = root
+                bisect.insort(node.gigs, e, key=_minus_size)
+                nodes.append(node)
+            self._paths[e.name] = (e, e.rev, nodes)
+        for name in [n for n in self._paths if n not in present]:
+            old = self._paths.pop(name)
+            self._remove(old[0], old[2])
         self._version = self.library.version
-        self.props = []
+
+    @staticmethod
+    def _remove(entry: Any, nodes: list[_Node]) -> None:
+        for node in nodes:
+            for i, h in enumerate(node.gigs):
+                if h is entry:
+                    del node.gigs[i]
+                    break
 
     def observe(self, partial: TaskBuilder, admissible: Callable[[Proposal], bool] | None = None
                 ) -> Proposal | None:
@@ -146,11 +167,12 @@ class Autocompleter:
         top = (0, 0)  # (size, matched) of the best so far
         for c in self.props:
             k = len(c.vertices)
-            for g in c.node.gigs:  # largest first
-                if (g.size, k) < top:
+            for e in c.node.gigs:  # largest first
+                if (e.size, k) < top:
                     break
-                if g.size <= k or (c.vertices[0], g.name) in self._rejected:
+                if e.size <= k or (c.vertices[0], e.name) in self._rejected:
                     continue
+                g = self.library.gig(e.name)
                 if not self._consistent(g, c.vertices, partial) or not partial.can_replace(c.vertices):
                     continue
                 if admissible is not None and not (k >= self.tau * g.size - 1e-9 and admissible(

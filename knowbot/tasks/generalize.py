@@ -34,8 +34,7 @@ from typing import Any, Callable, Iterable, Mapping, Sequence
 
 from knowbot.errors import KnowbotError
 from knowbot.tasks.catalogue import Catalogue
-from knowbot.tasks.graph import (EDGE_KINDS, Edge, InstructionGraph, InstructionType, Vertex, check_reference_cycles,
-                                 validate_tasks)
+from knowbot.tasks.graph import EDGE_KINDS, Edge, InstructionGraph, InstructionType, Vertex, validate_tasks
 from knowbot.tasks.trees import Forest, LabelIndex, TaskTree, induced_occurrences, mine, to_tree
 
 END = -1  # the exit target "end of the task"
@@ -64,23 +63,28 @@ class ParamDistribution:
         return [[v, round(p, 6)] for v, p in zip(self.values, self.probs)]
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, eq=False)
 class GeneralParam:
-    """One parameter of a GIG vertex: grounded to ``value``, or open with ``distribution``."""
+    """One parameter of a GIG vertex: grounded to ``value``, or open with ``distribution`` (the values
+    seen, from ``counts``: (value, how often) pairs)."""
     vertex: int
     name: str
     type: str
     grounded: bool
     value: Any
-    distribution: ParamDistribution
+    counts: tuple[tuple[Any, int], ...]
 
     @property
     def key(self) -> str:
         """How a Reference binds it: ``"<vertex>.<parameter>"``."""
         return f"{self.vertex}.{self.name}"
 
+    @property
+    def distribution(self) -> ParamDistribution:
+        return ParamDistribution.from_counts(Counter(dict(self.counts)))
 
-@dataclass
+
+@dataclass(eq=False)
 class GIG:
     """A Generalised Instruction Graph: ⟨id, InstructionType, GeneralAction⟨f, P, Φ⟩⟩ vertices.
 
@@ -107,13 +111,11 @@ class GIG:
     tasks: tuple[str, ...]
     full: bool = False
     _by_key: dict[str, GeneralParam] = field(default_factory=dict, init=False, repr=False, compare=False)
+    size: int = field(default=0, init=False, compare=False)
 
     def __post_init__(self) -> None:
         self._by_key = {p.key: p for p in self.params}
-
-    @property
-    def size(self) -> int:
-        return len(self.graph)
+        self.size = len(self.graph.vertices)
 
     @property
     def open_params(self) -> list[GeneralParam]:
@@ -190,6 +192,7 @@ class _TaskInfo:
         self.succs = {v.id: tuple((e.dst, e.kind) for e in ig.successors(v.id)) for v in ig.vertices}
         self.ends = {v.id: tuple(task_exits(ig, v.id)) for v in ig.vertices}
         self.refs = {v.id for v in ig.vertices if v.type is InstructionType.REFERENCE}
+        self.params = {v.id: tuple((n, _hashable(x)) for n, x in v.params.items()) for v in ig.vertices}
 
 
 @dataclass(frozen=True)
@@ -253,8 +256,13 @@ class _PatternState:
     frags: dict[tuple, list[Fragment]] = field(default_factory=dict)
     counts: dict[tuple, dict[tuple[int, str], Counter]] = field(default_factory=dict)
     tasks: set[int] = field(default_factory=set)
-    graphs: dict[tuple, Any] = field(default_factory=dict)  # shape -> (uGIG graph, order) or None
-    gig: "GIG | None" = None
+    graphs: dict[tuple, Any] = field(default_factory=dict)  # shape -> (uGIG graph, order); skeletons
+    gig: "GIG | None" = None   # the materialised GIG (valid while not dirty)
+    name: str | None = None    # GIG_<n> once the pattern has an executable occurrence
+    order: tuple = ()          # the GIG's preorder (what the autocompleter's trie holds)
+    size: int = 0
+    rev: int = 0               # changes when order changes
+    dirty: bool = True
 
 
 # ---- the library ----------------------------------------------------------------------------------------
@@ -292,25 +300,36 @@ class TaskLibrary:
 
     def _reset(self) -> None:
         self.tasks_: list[InstructionGraph] = []
-        self.gigs_: list[GIG] = []
+        self._named: list[_PatternState] = []  # states with a GIG, in order of creation
         self._info: list[_TaskInfo] = []
         self._labels = LabelIndex()
         self._forest = Forest.from_codes([])
         self._states: dict[str, _PatternState] = {}
-        self._by_name: dict[str, GIG] = {}
+        self._by_name: dict[str, _PatternState] = {}
         self._counter = itertools.count(1)
         self._ptypes: dict[tuple[str, str], str] = {}
         self.version = 0
 
     # ---- access ----------------------------------------------------------------------------------
     def __len__(self) -> int:
-        return len(self.gigs_)
+        return len(self._named)
+
+    @property
+    def gigs_(self) -> list[GIG]:
+        """The GIGs in order of creation."""
+        return [self._materialize(st) for st in self._named]
 
     def gig(self, name: str) -> GIG:
-        g = self._by_name.get(name)
-        if g is None:
+        """The GIG called ``name``. \raises KnowbotError when there is none."""
+        st = self._by_name.get(name)
+        if st is None:
             raise KnowbotError(f"the library has no GIG {name!r}")
-        return g
+        return self._materialize(st)
+
+    def index_entries(self) -> list[_PatternState]:
+        """For the autocompleter: every GIG's name, preorder (``order``), ``size`` and revision ``rev``
+        without building the GIGs (``gig(name)`` builds one)."""
+        return self._named
 
     def task(self, name: str) -> InstructionGraph:
         for t in self.tasks_:
@@ -318,11 +337,9 @@ class TaskLibrary:
                 return t
         raise KnowbotError(f"the library has no task {name!r}")
 
-    def targets(self) -> dict[str, Any]:
-        """Every name a Reference may use: the GIGs and the tasks."""
-        out: dict[str, Any] = {t.name: t for t in self.tasks_}
-        out.update(self._by_name)
-        return out
+    def targets(self) -> Mapping[str, Any]:
+        """Every name a Reference may use: the GIGs and the tasks (GIGs are built when looked up)."""
+        return _Targets(self)
 
     # ---- learning --------------------------------------------------------------------------------
     def fit(self, tasks: Iterable[InstructionGraph]) -> "TaskLibrary":
@@ -342,9 +359,9 @@ class TaskLibrary:
                 self._add_full(tid)
             self._publish()
 
-    def add(self, task: InstructionGraph) -> list[GIG]:
+    def add(self, task: InstructionGraph) -> list[str]:
         """Adds a taught task (its References expanded first) and updates the library: the patterns that
-        occur in the new task are mined again, and their GIGs updated or created. Returns those GIGs.
+        occur in the new task are mined again, and their GIGs updated or created. Returns their names.
         \raises KnowbotError when the task is invalid or its name is taken."""
         tid = self._append(task)
         changed = self._mine(tid)
@@ -422,67 +439,93 @@ class TaskLibrary:
         added = False
         for t, nodes in occ:
             info = self._info[t]
-            f = _fragment(info, t, [info.tree.vertices[n] for n in nodes])
+            tv = info.tree.vertices
+            f = _fragment(info, t, [tv[n] for n in nodes])
             if not f.executable:
                 continue
             added = True
-            st.frags.setdefault(f.shape, []).append(f)
+            frags = st.frags.get(f.shape)
+            if frags is None:
+                frags = st.frags[f.shape] = []
+                st.counts[f.shape] = {}
+            frags.append(f)
             st.tasks.add(t)
-            counts = st.counts.setdefault(f.shape, {})
+            counts = st.counts[f.shape]
+            params = info.params
             for k, vid in enumerate(f.vertices):
-                for pname, value in info.ig.vertex(vid).params.items():
-                    counts.setdefault((k, pname), Counter())[_hashable(value)] += 1
+                for pname, value in params[vid]:
+                    c = counts.get((k, pname))
+                    if c is None:
+                        c = counts[(k, pname)] = Counter()
+                    c[value] += 1
         return added
 
-    def _publish(self, keys: Iterable[str] | None = None) -> list[GIG]:
-        """(Re)creates the GIGs of the given pattern keys (all when None), in a deterministic order."""
+    def _publish(self, keys: Iterable[str] | None = None) -> list[str]:
+        """Marks the GIGs of the given pattern keys (all when None) as changed, naming new ones in a
+        deterministic order; they are built when needed. Returns their names."""
         todo = sorted(self._states) if keys is None else sorted(keys)
         out = []
         for key in todo:
-            g = self._make_gig(self._states[key])
-            if g is not None:
-                out.append(g)
+            st = self._states[key]
+            if not st.frags:
+                continue
+            graph, order = self._skeleton(st)
+            if st.name is None:
+                st.name = f"GIG_{next(self._counter)}"
+                self._named.append(st)
+                self._by_name[st.name] = st
+            if order != st.order:
+                st.order, st.size, st.rev = order, len(order), st.rev + 1
+            st.dirty = True
+            out.append(st.name)
         self.version += 1
         return out
 
-    def _make_gig(self, st: _PatternState) -> GIG | None:
-        if not st.frags:
-            return None
+    def _best_shape(self, st: _PatternState) -> tuple:
         best = max(len(v) for v in st.frags.values())
-        shape = next(sh for sh, fr in st.frags.items() if len(fr) == best)
-        same = st.frags[shape]
-        rep = same[0]
-        old = st.gig
-        name = old.name if old is not None else None
+        return next(sh for sh, fr in st.frags.items() if len(fr) == best)
+
+    def _skeleton(self, st: _PatternState) -> tuple[InstructionGraph, tuple]:
+        shape = self._best_shape(st)
         made = st.graphs.get(shape)
         if made is None:
-            made = st.graphs[shape] = self._ugig(st, rep)
-        graph, order = made
-        if name is None:
-            name = f"GIG_{next(self._counter)}"
+            made = st.graphs[shape] = self._ugig(st, st.frags[shape][0])
+        return made
+
+    def _materialize(self, st: _PatternState) -> GIG:
+        if st.gig is not None and not st.dirty:
+            return st.gig
+        shape = self._best_shape(st)
+        same = st.frags[shape]
+        rep = same[0]
+        graph, order = self._skeleton(st)
+        name = st.name or "GIG"
         params = []
-        open_keys = set()
+        open_keys = []
         counts = st.counts[shape]
+        total = len(same)
+        ground = total >= self.min_observations
         for k, v in enumerate(graph.vertices):
             for pname in sorted(v.params):
-                dist = ParamDistribution.from_counts(counts[(k, pname)])
-                total = len(same)
-                grounded = total >= self.min_observations and dist.probs[0] >= self.ground_threshold - 1e-12
+                c = counts[(k, pname)]
+                value, top = max(c.items(), key=lambda kv: kv[1])
+                grounded = ground and top >= self.ground_threshold * total - 1e-9
                 if not grounded:
-                    open_keys.add((v.id, pname))
+                    open_keys.append((v.id, pname))
                 params.append(GeneralParam(v.id, pname, self._ptype(v, pname), grounded,
-                                           dist.values[0] if grounded else None, dist))
-        verts = [Vertex(v.id, v.type, v.action, {n: x for n, x in v.params.items() if (v.id, n) not in open_keys})
-                 for v in graph.vertices]
-        g = GIG(name, st.key, InstructionGraph(name, verts, graph.edges, 1, graph.robot),
+                                           value if grounded else None, tuple(c.items())))
+        okey = (shape, tuple(open_keys))
+        skeleton = st.graphs.get(okey)
+        if skeleton is None:
+            drop = set(open_keys)
+            skeleton = st.graphs[okey] = [Vertex(v.id, v.type, v.action,
+                                                 {n: x for n, x in v.params.items() if (v.id, n) not in drop})
+                                          for v in graph.vertices]
+        g = GIG(name, st.key, InstructionGraph(name, skeleton, graph.edges, 1, graph.robot),
                 tuple((p + 1, kind) for p, kind in rep.exits), tuple(params), order, len(st.tasks), len(same),
                 tuple(dict.fromkeys(self.tasks_[f.task].name for fr in st.frags.values() for f in fr)), st.full)
-        if old is None:
-            self.gigs_.append(g)
-        else:
-            self.gigs_[self.gigs_.index(old)] = g
         st.gig = g
-        self._by_name[name] = g
+        st.dirty = False
         return g
 
     def _ugig(self, st: _PatternState, rep: Fragment) -> tuple[InstructionGraph, tuple]:
@@ -568,19 +611,38 @@ class TaskLibrary:
         taken = set(names.values())
         numbers = [int(n[4:]) for n in taken if n.startswith("GIG_") and n[4:].isdigit()]
         fresh = itertools.count(max(numbers, default=0) + 1)
-        renamed = []
-        for g in self.gigs_:
-            want = names.get(g.pattern) or (g.name if g.name not in taken else f"GIG_{next(fresh)}")
-            if want != g.name:
-                g = GIG(want, g.pattern, InstructionGraph(want, g.graph.vertices, g.graph.edges, 1, g.graph.robot),
-                        g.exits, g.params, g.order, g.support, g.occurrences, g.tasks, g.full)
-                self._states[g.pattern].gig = g
-            renamed.append(g)
-        self.gigs_ = renamed
-        self._by_name = {g.name: g for g in renamed}
-        numbers = [int(g.name[4:]) for g in renamed if g.name.startswith("GIG_") and g.name[4:].isdigit()]
-        self._counter = itertools.count(max(numbers + [next(fresh) - 1], default=0) + 1)
+        for st in self._named:
+            want = names.get(st.key) or (st.name if st.name not in taken else f"GIG_{next(fresh)}")
+            if want != st.name:
+                st.name = want
+                st.dirty = True
+        self._by_name = {st.name: st for st in self._named}
+        numbers = [int(n[4:]) for n in self._by_name if n.startswith("GIG_") and n[4:].isdigit()]
+        self._counter = itertools.count(max(numbers, default=0) + 1)
         self.version += 1
+
+
+class _Targets(Mapping):
+    """The names a Reference may use in a library: its tasks, then its GIGs (built on lookup)."""
+
+    def __init__(self, lib: TaskLibrary) -> None:
+        self._lib = lib
+        self._tasks = {t.name: t for t in lib.tasks_}
+
+    def __getitem__(self, name: str) -> Any:
+        if name in self._lib._by_name:
+            return self._lib.gig(name)
+        return self._tasks[name]
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._lib._by_name or name in self._tasks
+
+    def __iter__(self):
+        yield from self._tasks
+        yield from (n for n in self._lib._by_name if n not in self._tasks)
+
+    def __len__(self) -> int:
+        return len(set(self._tasks) | set(self._lib._by_name))
 
 
 def _core_mine(forest: Forest, support: int, max_patterns: int, focus: int):
@@ -597,14 +659,13 @@ def generalize_tasks(tasks: Iterable[InstructionGraph], catalogue: Catalogue | N
                        ground_threshold=ground_threshold).fit(tasks).gigs_
 
 
-def expand_references(ig: InstructionGraph, targets: Mapping[str, Any], *, _depth: int = 0) -> InstructionGraph:
+def expand_references(ig: InstructionGraph, targets: Mapping[str, Any], *, _path: tuple[str, ...] = ()
+                      ) -> InstructionGraph:
     """The task with every Reference replaced by the referenced task or instantiated GIG (recursively).
-    \\raises KnowbotError on an unknown name, bad bindings or References that form a cycle."""
-    if _depth > 50:
-        raise KnowbotError("References nest more than 50 deep (a cycle?)")
+    \raises KnowbotError on an unknown name, bad bindings or References that form a cycle."""
     if not ig.references():
         return ig
-    check_reference_cycles({n: t for n, t in {**targets, ig.name: ig}.items() if hasattr(t, "references")})
+    path = _path + (ig.name,)
     next_id = itertools.count(max(v.id for v in ig.vertices) + 1)
     verts: list[Vertex] = []
     edges: list[Edge] = []
@@ -614,6 +675,8 @@ def expand_references(ig: InstructionGraph, targets: Mapping[str, Any], *, _dept
         if v.type is not InstructionType.REFERENCE:
             verts.append(v)
             continue
+        if v.action in path:
+            raise KnowbotError("References form a cycle: " + " -> ".join(path[path.index(v.action):] + (v.action,)))
         target = targets.get(v.action)
         if target is None:
             raise KnowbotError(f"vertex {v.id} references an unknown task {v.action!r}")
@@ -622,7 +685,7 @@ def expand_references(ig: InstructionGraph, targets: Mapping[str, Any], *, _dept
             slots = list(target.exits)
         else:
             target.check_bindings(v.params, None)
-            sub = expand_references(target, targets, _depth=_depth + 1)
+            sub = expand_references(target, targets, _path=path)
             slots = [(u.id, k) for u in sub.vertices for k in task_exits(sub, u.id)]
         ren = {u.id: next(next_id) for u in sub.vertices}
         verts += [u.with_id(ren[u.id]) for u in sub.vertices]
@@ -635,8 +698,7 @@ def expand_references(ig: InstructionGraph, targets: Mapping[str, Any], *, _dept
             edges += [Edge(u, dst, k) for u, k in exits[e.src]]
         else:
             edges.append(Edge(e.src, dst, e.kind))
-    out = InstructionGraph(ig.name, verts, edges, entry.get(ig.initial, ig.initial), ig.robot)
-    return expand_references(out, targets, _depth=_depth + 1) if out.references() else out
+    return InstructionGraph(ig.name, verts, edges, entry.get(ig.initial, ig.initial), ig.robot)
 
 
 def _hashable(v: Any) -> Any:

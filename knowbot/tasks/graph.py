@@ -417,37 +417,63 @@ def check_reference_cycles(tasks: Mapping[str, Any]) -> None:
             visit(n)
 
 
-def load_tasks(path: str | Path, catalogue: "Catalogue | None" = None) -> list[InstructionGraph]:
+def load_tasks(path: str | Path, catalogue: "Catalogue | None" = None,
+               extra: Mapping[str, ReferenceTarget] | None = None) -> list[InstructionGraph]:
     """Reads a JSON file holding one task or ``{"tasks": [...]}``; validates each task, their References
-    (to each other) and that they form no cycle. \\raises KnowbotError naming the task and the entry."""
+    (to each other and to ``extra``) and that they form no cycle. \\raises KnowbotError naming the task and
+    the entry."""
     p = Path(path)
     try:
         doc = json.loads(p.read_text(encoding="utf-8"))
-    except (OSError, json.JSONDecodeError) as e:
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
         raise KnowbotError(f"cannot read the tasks ({e})", path=str(p)) from None
-    raw = doc["tasks"] if isinstance(doc, dict) and "tasks" in doc else [doc]
+    many = isinstance(doc, dict) and "tasks" in doc
+    raw = doc["tasks"] if many else [doc]
     if not isinstance(raw, list):
         raise KnowbotError("'tasks' is a list", path=str(p), field="tasks")
-    tasks = [InstructionGraph.from_dict(d, path=str(p), where=f"tasks[{k}]") for k, d in enumerate(raw)]
-    return validate_tasks(tasks, catalogue, path=str(p))
+    tasks = [InstructionGraph.from_dict(d, path=str(p), where=f"tasks[{k}]" if many else "")
+             for k, d in enumerate(raw)]
+    return validate_tasks(tasks, catalogue, extra, path=str(p))
 
 
 def validate_tasks(tasks: Iterable[InstructionGraph], catalogue: "Catalogue | None" = None,
                    extra: Mapping[str, ReferenceTarget] | None = None, *, path: str | None = None
                    ) -> list[InstructionGraph]:
-    """Validates tasks that may reference each other (and ``extra`` targets, e.g. generalised tasks):
-    unique names, each graph, no reference cycles. Returns the tasks."""
+    """Validates tasks that may reference each other and ``extra`` targets (e.g. a library's tasks and
+    generalised tasks, taken as valid and free of References): unique names, each graph, no reference
+    cycles among the tasks. Returns the tasks."""
     tasks = list(tasks)
-    by_name: dict[str, Any] = dict(extra or {})
+    own: dict[str, InstructionGraph] = {}
     for t in tasks:
-        if t.name in by_name and not (extra and t.name in extra):
+        if t.name in own or (extra is not None and t.name in extra):
             raise KnowbotError(f"two tasks are called {t.name!r}", path=path)
-        by_name[t.name] = t
+        own[t.name] = t
+    lookup = _Lookup(own, extra)
     for t in tasks:
         try:
-            t.validate(catalogue, by_name)
+            t.validate(catalogue, lookup)
         except KnowbotError as e:
             raise KnowbotError(e.problem, path=path, field=f"task {t.name}" + (f": {e.field}" if e.field else "")
                                ) from None
-    check_reference_cycles({n: v for n, v in by_name.items() if hasattr(v, "references")})
+    check_reference_cycles(own)
     return tasks
+
+
+class _Lookup(Mapping):
+    """Names in ``own`` first, then in ``extra``, without copying ``extra``."""
+
+    def __init__(self, own: Mapping[str, Any], extra: Mapping[str, Any] | None) -> None:
+        self._own, self._extra = own, extra or {}
+
+    def __getitem__(self, name: str) -> Any:
+        return self._own[name] if name in self._own else self._extra[name]
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._own or name in self._extra
+
+    def __iter__(self):
+        yield from self._own
+        yield from (n for n in self._extra if n not in self._own)
+
+    def __len__(self) -> int:
+        return sum(1 for _ in self)
