@@ -62,6 +62,7 @@ bench: build
 	$(PIN) $(PY) bench/bench_map_build.py --out bench/results/map_build.json
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
 	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
+	$(PIN) $(PY) bench/bench_tasks.py --out bench/results/tasks.json
 
 clean:
 	rm -rf build out $(VENV)

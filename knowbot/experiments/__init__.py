@@ -105,6 +105,7 @@ def run(name: str, data: str | Path | None = None, out: str | Path | None = None
 def _load_all() -> None:
     from knowbot.experiments import maps  # noqa: F401  (registers table-3.1, table-3.2, rooms)
     from knowbot.experiments import grounding  # noqa: F401  (registers figure-3.18, huric-grounding)
+    from knowbot.experiments import tasks  # noqa: F401  (registers table-4.3)
 
 
 _load_all()
