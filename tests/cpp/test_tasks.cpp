@@ -117,6 +117,11 @@ void testRepeatedLabelsAndOptions() {
   p.maxSize = 2;
   for (const auto& pat : mine(f, p).patterns) CHECK(pat.size <= 2);
   p.maxSize = 0;
+  p.focus = 0;  // only the chain's patterns
+  auto sf = supports(mine(f, p));
+  CHECK(sf.count("7 7 7") && sf.count("7 7 -1 7") == 0 && sf["7 7"] == 2);
+  p.focus = -1;
+  p.maxSize = 0;
   p.maxPatterns = 2;
   MineResult t = mine(f, p);
   CHECK(t.truncated && t.patterns.size() == 2);

@@ -1,0 +1,219 @@
+"""GeneralizeTasks (the task library) and Autocomplete (proposals while teaching)."""
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from knowbot.errors import KnowbotError
+from knowbot.tasks import (Autocompleter, Catalogue, InstructionGraph, TaskBuilder, TaskLibrary, expand_references,
+                           generalize_tasks, load_task_set, to_tree)
+from knowbot.tasks.generalize import fragment
+from knowbot.tasks.simulate import teach, teach_all
+
+
+@pytest.fixture(scope="module")
+def cat() -> Catalogue:
+    return Catalogue.load()
+
+
+def greet(name: str, text: str, left: float, right: float, times: int = 2) -> InstructionGraph:
+    b = TaskBuilder(name, "baxter")
+    b.step("display_message", {"text": text})
+    b.step("set_arm_angle", {"arm": "left", "angle": left})
+    b.step("set_arm_angle", {"arm": "right", "angle": right})
+    b.step("wave", {"arm": "right", "times": times})
+    return b.finish()
+
+
+def checked(name: str, landmark: int, then: str, other: str) -> InstructionGraph:
+    b = TaskBuilder(name, "baxter")
+    b.step("close_gripper", {"arm": "left"})
+    b.begin_if("detect_landmark", {"landmark": landmark})
+    b.step("drop", {"arm": "left", "location": then})
+    b.else_()
+    b.step("drop", {"arm": "left", "location": other})
+    b.end()
+    b.step("open_gripper", {"arm": "left"})
+    return b.finish()
+
+
+def by_pattern(lib: TaskLibrary) -> dict[str, object]:
+    return {g.pattern: g for g in lib.gigs_}
+
+
+# ---- GeneralizeTasks --------------------------------------------------------------------------------------
+def test_parameters_grounded_when_one_value_dominates(cat) -> None:
+    lib = TaskLibrary(cat, support=2, min_length=2).fit(
+        [greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90), greet("c", "Hey", 60, 90, times=3)])
+    g = by_pattern(lib)["Do:display_message Do:set_arm_angle Do:set_arm_angle Do:wave"]
+    grounded = {p.key: p.value for p in g.params if p.grounded}
+    assert grounded == {"2.arm": "left", "3.arm": "right", "3.angle": 90, "4.arm": "right"}
+    opened = {p.key: dict(zip(p.distribution.values, p.distribution.probs)) for p in g.open_params}
+    assert set(opened) == {"1.text", "2.angle", "4.times"}
+    assert opened["4.times"] == pytest.approx({2: 2 / 3, 3: 1 / 3})
+    assert g.support == 3 and g.occurrences == 3
+    # a stricter threshold leaves the right arm's angle open too (3 of 3 is still >= 1.0)
+    strict = TaskLibrary(cat, ground_threshold=1.0).fit(
+        [greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90), greet("c", "Hey", 60, 80)])
+    g2 = by_pattern(strict)["Do:display_message Do:set_arm_angle Do:set_arm_angle Do:wave"]
+    assert "3.angle" in {p.key for p in g2.open_params}
+
+
+def test_one_task_grounds_nothing_and_full_tasks_are_kept(cat) -> None:
+    lib = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90)])
+    (g,) = lib.gigs_
+    assert g.full and g.size == 4 and len(g.open_params) == len(g.params)  # min_observations = 2
+    # full tasks stay even when shorter than L and with support 1
+    short = TaskBuilder("short", "baxter")
+    short.step("wave", {"arm": "left", "times": 1})
+    lib2 = TaskLibrary(cat, min_length=3).fit([short.finish(), greet("a", "Hello", 30, 90)])
+    assert {g.size for g in lib2.gigs_} == {1, 4}
+
+
+def test_minimum_length_and_support_filter_patterns(cat) -> None:
+    tasks = [greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90)]
+    sizes = sorted(g.size for g in TaskLibrary(cat, min_length=2).fit(tasks).gigs_ if not g.full)
+    assert sizes == [2, 2, 2, 3, 3]  # every connected fragment of 2 or 3 of the 4 steps
+    assert sorted(g.size for g in TaskLibrary(cat, min_length=3).fit(tasks).gigs_ if not g.full) == [3, 3]
+    assert all(g.full for g in TaskLibrary(cat, support=3).fit(tasks).gigs_)
+
+
+def test_fragments_with_incomplete_conditionals_are_not_generalised(cat) -> None:
+    a, b = checked("a", 3, "D", "B"), checked("b", 4, "E", "A")
+    lib = TaskLibrary(cat).fit([a, b])
+    pats = set(by_pattern(lib))
+    # the conditional with one branch is not executable; with both it is (up to the join or beyond)
+    assert "Conditional:detect_landmark Do:drop" not in pats
+    assert "Conditional:detect_landmark Do:drop -1 Do:drop" in pats
+    assert "Do:close_gripper Conditional:detect_landmark" not in pats
+    frag = fragment(a, [2, 3])  # the Conditional and its true branch only: two ways out
+    assert not frag.executable
+    assert fragment(a, [2, 3, 4]).executable
+
+
+def test_incremental_updates_equal_batch_generalisation(cat) -> None:
+    tasks = load_task_set("s_r", cat)
+    batch = TaskLibrary(cat).fit(tasks)
+    inc = TaskLibrary(cat)
+    for t in tasks:
+        inc.add(t)
+    key = lambda lib: {g.pattern: (g.size, g.support, g.occurrences, g.full,  # noqa: E731
+                                   tuple((p.key, p.grounded, p.value) for p in g.params)) for g in lib.gigs_}
+    assert key(batch) == key(inc)
+    assert len(generalize_tasks(tasks[:15], cat)) == len(TaskLibrary(cat).fit(tasks[:15]))
+
+
+def test_library_save_and_load_keep_names(cat, tmp_path) -> None:
+    tasks = load_task_set("s_d", cat)[:6]
+    lib = TaskLibrary(cat)
+    for t in reversed(tasks):  # another order: other names than a fresh fit would give
+        lib.add(t)
+    p = lib.save(tmp_path / "lib.json")
+    again = TaskLibrary.load(p, cat)
+    assert {g.pattern: g.name for g in again.gigs_} == {g.pattern: g.name for g in lib.gigs_}
+    assert [t.name for t in again.tasks_] == [t.name for t in lib.tasks_]
+    new = again.add(tasks[0].__class__("extra", tasks[0].vertices, tasks[0].edges, tasks[0].initial))
+    assert all(n not in {g.name for g in lib.gigs_} or again.gig(n).pattern == lib.gig(n).pattern for n in new)
+    doc = json.loads(p.read_text())
+    doc["settings"]["bogus"] = 1
+    p.write_text(json.dumps(doc))
+    with pytest.raises(KnowbotError, match="unknown settings"):
+        TaskLibrary.load(p, cat)
+    with pytest.raises(KnowbotError, match="already has a task"):
+        lib.add(tasks[0])
+
+
+# ---- Autocomplete -----------------------------------------------------------------------------------------
+def teach_steps(ac: Autocompleter, b: TaskBuilder, steps: list) -> list:
+    props = []
+    for action, params in steps:
+        b.step(action, params)
+        props.append(ac.observe(b))
+    return props
+
+
+def test_proposes_once_tau_of_the_largest_candidate_matches(cat) -> None:
+    lib = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90)])
+    ac = Autocompleter(lib, tau=0.5, random_state=0)
+    b = TaskBuilder("new")
+    p1, p2 = teach_steps(ac, b, [("display_message", {"text": "Yo"}), ("set_arm_angle", {"arm": "left", "angle": 50})])
+    assert p1 is None  # 1 of 4: below τ, and the 4-step GIG holds back the smaller ones
+    assert p2 is not None and p2.gig.size == 4 and p2.matched == 2 and p2.similarity == 0.5
+    assert p2.suggestion["1.text"] == "Yo" and p2.suggestion["2.angle"] == 50  # what the user gave
+    assert p2.remaining == 2
+
+
+def test_grounded_values_must_agree(cat) -> None:
+    lib = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90)])
+    ac = Autocompleter(lib, tau=0.5, random_state=0)
+    b = TaskBuilder("new")
+    _, p = teach_steps(ac, b, [("display_message", {"text": "Yo"}), ("set_arm_angle", {"arm": "right", "angle": 5})])
+    assert p is None  # the GIG's second step sets the left arm
+
+
+def test_rejected_proposals_are_not_repeated_and_ties_are_seeded(cat) -> None:
+    tasks = [greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90), checked("c", 3, "D", "B"), checked("d", 4, "E", "A")]
+    lib = TaskLibrary(cat).fit(tasks)
+    ac = Autocompleter(lib, tau=0.5, random_state=0)
+    b = TaskBuilder("new")
+    _, p = teach_steps(ac, b, [("display_message", {"text": "Yo"}), ("set_arm_angle", {"arm": "left", "angle": 5})])
+    ac.reject(p)
+    (p3,) = teach_steps(ac, b, [("set_arm_angle", {"arm": "right", "angle": 90})])
+    assert p3 is None or p3.gig.name != p.gig.name
+    picks = set()
+    for seed in range(8):
+        lib2 = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90)])
+        runs = []
+        for _ in range(2):
+            ac2 = Autocompleter(lib2, tau=0.3, random_state=seed)
+            b2 = TaskBuilder("x")
+            (q,) = teach_steps(ac2, b2, [("set_arm_angle", {"arm": "left", "angle": 1})])
+            runs.append((q.gig.name, q.vertices) if q else None)
+        assert runs[0] == runs[1]  # the same seed, the same choice
+        picks.add(runs[0])
+    assert None not in picks
+
+
+def test_accepting_replaces_the_matched_steps_by_one_reference(cat) -> None:
+    lib = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90, times=3)])
+    ac = Autocompleter(lib, tau=0.5, random_state=0)
+    b = TaskBuilder("new")
+    b.step("open_gripper", {"arm": "left"})
+    assert ac.observe(b) is None
+    _, p = teach_steps(ac, b, [("display_message", {"text": "Yo"}), ("set_arm_angle", {"arm": "left", "angle": 50})])
+    bindings = dict(p.suggestion)
+    bindings["4.times"] = 4
+    rid = ac.accept(p, b, bindings)
+    b.step("close_gripper", {"arm": "left"})
+    ig = b.finish()
+    assert [v.type.value for v in ig.vertices] == ["Do", "Reference", "Do"] and ig.vertex(rid).action == p.gig.name
+    full = expand_references(ig, lib.targets())
+    assert [v.action for v in full.vertices] == ["open_gripper", "display_message", "set_arm_angle", "set_arm_angle",
+                                                 "wave", "close_gripper"]
+    assert full.vertices[4].params == {"arm": "right", "times": 4}
+    with pytest.raises(KnowbotError, match="does not bind"):
+        p.gig.check_bindings({}, cat)
+
+
+def test_second_instances_are_completely_autocompleted(cat) -> None:
+    s_r = {t.name: t for t in load_task_set("s_r", cat)}
+    for name in ("place_if_free", "wave_while_seen", "point_at_landmark"):
+        lib = TaskLibrary(cat)
+        ac = Autocompleter(lib, tau=0.3, random_state=0)
+        first = teach(s_r[name], lib, ac)
+        assert first.accepted == 0 and first.steps == first.vertices  # an empty library proposes nothing
+        second = teach(s_r[name + "_2"], lib, ac)
+        assert second.complete and second.rejected == 0
+        n = second.vertices
+        assert second.steps == -(-3 * n // 10)  # taught until τ = 30 % of it matched: ceil(0.3 n) steps
+
+
+def test_teaching_with_autocompletion_gives_back_the_tasks(cat) -> None:
+    tasks = load_task_set("s_r", cat)
+    lib = TaskLibrary(cat)
+    out = teach_all(tasks[::-1], lib, Autocompleter(lib, tau=0.3, random_state=1))
+    assert [o.name for o in out] == [t.name for t in tasks[::-1]]
+    assert sum(o.complete for o in out) >= 8 and all(o.steps <= o.vertices + o.rejected for o in out)
+    assert sum(o.accepted for o in out) > sum(o.complete for o in out)
+    assert len(lib.tasks_) == 30 and to_tree(lib.tasks_[0]).text() == to_tree(tasks[-1]).text()
