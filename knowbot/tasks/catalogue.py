@@ -22,12 +22,22 @@ import json
 import math
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Mapping, Sequence
+from typing import Any, Iterable, Mapping, Sequence
 
 from knowbot.errors import KnowbotError
 
 DATA = Path(__file__).resolve().parent / "data"
 BAXTER = DATA / "baxter_primitives.json"
+
+
+def check_object(raw: Any, allowed: Iterable[str], what: str, *, path: str | None, field: str | None) -> dict:
+    """``raw`` as a JSON object with no keys but ``allowed``. \\raises KnowbotError naming the entry."""
+    if not isinstance(raw, dict):
+        raise KnowbotError(f"{what} is a JSON object", path=path, field=field)
+    bad = set(raw) - set(allowed)
+    if bad:
+        raise KnowbotError(f"unknown keys {sorted(bad)}", path=path, field=field)
+    return raw
 
 
 @dataclass(frozen=True)
@@ -154,19 +164,12 @@ class Catalogue:
     @classmethod
     def from_dict(cls, doc: Any, path: str | None = None) -> "Catalogue":
         """Builds a catalogue from its JSON form. \\raises KnowbotError naming the bad entry."""
-        if not isinstance(doc, dict):
-            raise KnowbotError("a catalogue is a JSON object with 'types' and 'primitives'", path=path)
-        unknown = set(doc) - {"robot", "types", "primitives", "description"}
-        if unknown:
-            raise KnowbotError(f"unknown keys {sorted(unknown)}", path=path)
+        check_object(doc, ("robot", "types", "primitives", "description"), "a catalogue", path=path, field=None)
         types: dict[str, ParamType] = {}
         for name, t in (doc.get("types") or {}).items():
             fld = f"types.{name}"
-            if not isinstance(t, dict):
-                raise KnowbotError("a type is an object", path=path, field=fld)
-            bad = set(t) - {"values", "min", "max", "integer", "text", "max_length", "unit"}
-            if bad:
-                raise KnowbotError(f"unknown keys {sorted(bad)}", path=path, field=fld)
+            check_object(t, ("values", "min", "max", "integer", "text", "max_length", "unit"), "a type",
+                         path=path, field=fld)
             if "values" in t:
                 if not isinstance(t["values"], list) or not t["values"]:
                     raise KnowbotError("'values' is a non-empty list", path=path, field=fld)
@@ -183,11 +186,7 @@ class Catalogue:
         prims: dict[str, Primitive] = {}
         for name, pr in (doc.get("primitives") or {}).items():
             fld = f"primitives.{name}"
-            if not isinstance(pr, dict):
-                raise KnowbotError("a primitive is an object", path=path, field=fld)
-            bad = set(pr) - {"kind", "params", "says", "description"}
-            if bad:
-                raise KnowbotError(f"unknown keys {sorted(bad)}", path=path, field=fld)
+            check_object(pr, ("kind", "params", "says", "description"), "a primitive", path=path, field=fld)
             kind = pr.get("kind", "action")
             if kind not in ("action", "sensing"):
                 raise KnowbotError(f"kind is 'action' or 'sensing', not {kind!r}", path=path, field=fld)

@@ -6,7 +6,8 @@ down to ``depth`` levels. Every tree of the forest then starts at a master node 
 probability proportional to 1/(level + 1), a node of it uniformly: TreeGen's ``-b``) and keeps children
 of the nodes it holds by scanning them left to right: a uniform draw is compared with the children's
 cumulative weights (random, summing to ``inclusion`` per node), the child where it falls is kept, and the
-scan goes on after it with a new draw. The defaults give trees of about 7 nodes.
+scan goes on after it with a new draw. The tree sizes depend much on the master tree: with the defaults
+seed 0 gives 7.07 nodes a tree on 100,000 trees (the benchmark's forest), other seeds 5 to 30.
 """
 from __future__ import annotations
 

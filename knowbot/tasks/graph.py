@@ -32,6 +32,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any, Iterable, Iterator, Mapping, Protocol
 
 from knowbot.errors import KnowbotError
+from knowbot.tasks.catalogue import check_object
 
 if TYPE_CHECKING:
     from knowbot.tasks.catalogue import Catalogue
@@ -304,22 +305,16 @@ class InstructionGraph:
     def from_dict(cls, doc: Any, *, path: str | None = None, where: str = "") -> "InstructionGraph":
         """Reads the JSON form (not validated: call ``validate``). \\raises KnowbotError on a malformed entry."""
         pre = f"{where}." if where else ""
-        if not isinstance(doc, dict):
-            raise KnowbotError("a task is a JSON object with 'vertices' and 'edges'", path=path, field=where or None)
-        unknown = set(doc) - {"name", "robot", "initial", "vertices", "edges", "description"}
-        if unknown:
-            raise KnowbotError(f"unknown keys {sorted(unknown)}", path=path, field=where or None)
+        check_object(doc, ("name", "robot", "initial", "vertices", "edges", "description"),
+                     "a task (with 'vertices' and 'edges')", path=path, field=where or None)
         raw_v = doc.get("vertices")
         if not isinstance(raw_v, list) or not raw_v:
             raise KnowbotError("'vertices' is a non-empty list", path=path, field=f"{pre}vertices")
         vertices = []
         for k, rv in enumerate(raw_v):
             fld = f"{pre}vertices[{k}]"
-            if not isinstance(rv, dict):
-                raise KnowbotError("a vertex is an object with 'id' and 'type'", path=path, field=fld)
-            bad = set(rv) - {"id", "type", "action", "params"}
-            if bad:
-                raise KnowbotError(f"unknown keys {sorted(bad)}", path=path, field=fld)
+            check_object(rv, ("id", "type", "action", "params"), "a vertex (with 'id' and 'type')", path=path,
+                         field=fld)
             vid = rv.get("id")
             if not isinstance(vid, int) or isinstance(vid, bool):
                 raise KnowbotError(f"a vertex id is an integer, not {vid!r}", path=path, field=fld)
@@ -338,9 +333,7 @@ class InstructionGraph:
         for k, re_ in enumerate(doc.get("edges", []) or []):
             fld = f"{pre}edges[{k}]"
             if isinstance(re_, dict):
-                bad = set(re_) - {"from", "to", "kind"}
-                if bad:
-                    raise KnowbotError(f"unknown keys {sorted(bad)}", path=path, field=fld)
+                check_object(re_, ("from", "to", "kind"), "an edge", path=path, field=fld)
                 src, dst, kind = re_.get("from"), re_.get("to"), re_.get("kind", "next")
             elif isinstance(re_, list) and len(re_) in (2, 3):
                 src, dst = re_[0], re_[1]

@@ -2,21 +2,16 @@
 or ``.svg`` / ``.png`` through the ``dot`` program)."""
 from __future__ import annotations
 
-import shutil
-import subprocess
 from pathlib import Path
 from typing import Any
 
-from knowbot.errors import KnowbotError
+from knowbot.graphviz import quote as _quote
+from knowbot.graphviz import write_graph
 from knowbot.tasks.generalize import GIG
 from knowbot.tasks.graph import InstructionGraph, InstructionType
 
 SHAPES = {InstructionType.DO: "box", InstructionType.DO_UNTIL: "box", InstructionType.CONDITIONAL: "diamond",
           InstructionType.LOOP: "hexagon", InstructionType.NOOP: "circle", InstructionType.REFERENCE: "component"}
-
-
-def _quote(s: str) -> str:
-    return '"' + s.replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
 
 
 def to_dot(graph: InstructionGraph | GIG) -> str:
@@ -55,25 +50,4 @@ def _show(v: Any) -> str:
 def render(graph: InstructionGraph | GIG, path: str | Path) -> Path:
     """Writes ``path``: ``.dot`` as text; ``.svg``, ``.png`` or ``.pdf`` with Graphviz ``dot``.
     \\raises KnowbotError on another suffix, ``dot`` missing or failing, or a file that cannot be written."""
-    p = Path(path)
-    fmt = p.suffix.lower().lstrip(".")
-    text = to_dot(graph)
-    if fmt in ("dot", "gv"):
-        try:
-            p.write_text(text, encoding="utf-8")
-        except OSError as e:
-            raise KnowbotError(f"cannot write: {e.strerror or e}", path=str(p)) from None
-        return p
-    if fmt not in ("svg", "png", "pdf"):
-        raise KnowbotError(f"unknown output format {p.suffix!r}: use .dot, .svg or .png", path=str(p))
-    exe = shutil.which("dot")
-    if exe is None:
-        raise KnowbotError("Graphviz 'dot' is not installed (apt-get install graphviz); write a .dot file instead",
-                           path=str(p))
-    try:
-        r = subprocess.run([exe, f"-T{fmt}", "-o", str(p)], input=text.encode(), capture_output=True, timeout=60)
-    except subprocess.TimeoutExpired:
-        raise KnowbotError("Graphviz 'dot' took more than 60 s", path=str(p)) from None
-    if r.returncode != 0:
-        raise KnowbotError(f"Graphviz 'dot' failed: {r.stderr.decode(errors='replace').strip()}", path=str(p))
-    return p
+    return write_graph(to_dot(graph), path)
