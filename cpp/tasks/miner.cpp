@@ -19,6 +19,7 @@ struct Bucket {
   int f = 0;
   int support = 0;
   int lastTree = -1;
+  bool focus = false;  // has an occurrence in the focus tree
   std::vector<int> rows;
   std::vector<int> trees;
 };
@@ -89,13 +90,14 @@ class Miner {
     std::vector<int> code, rm{0};
     for (size_t i = 0; i < root.used && !stop_; ++i) {
       Bucket& b = root.buckets[i];
+      if (!frequent(b)) continue;
       code.assign(1, freqLabel_[b.f]);
       if (!emit(code, 1, b)) break;
       if (p_.maxSize == 0 || p_.maxSize > 1) {
         if (prune_) {
           Level& next = levels_[1];
-          next.allowed.assign(pairOk_.begin() + static_cast<long>(b.f) * nf_,
-                              pairOk_.begin() + static_cast<long>(b.f + 1) * nf_);
+          next.allowed.assign(pairOk_.begin() + static_cast<long>(b.f) * ns_,
+                              pairOk_.begin() + static_cast<long>(b.f + 1) * ns_);
         }
         grow(code, rm, 1, b.rows, 1);
       }
@@ -110,10 +112,12 @@ class Miner {
   bool full_;
   std::vector<int> scopeEnd_, treeOf_, freqIdx_, freqLabel_, nodeF_;
   int nf_ = 0;
+  int ns_ = 1;  // stride of the (depth, label) tables: nf_ labels and a last column, always 0, for the rest
   bool prune_ = false;          // candidate pruning with the tables below
   std::vector<char> pairOk_;    // pairOk_[a * nf + b]: a pattern of two nodes, a over b, is frequent
   bool twoPass_ = false;        // count extensions before collecting occurrences (dense tables below)
   std::vector<int> count_, lastTree_;  // per (depth, frequent label): trees seen, last tree seen
+  std::vector<char> focus_;            // per (depth, frequent label): seen in the focus tree
   std::vector<size_t> touched_;
   std::vector<Level> levels_;
   SlotIndex index_;
@@ -174,18 +178,21 @@ class Miner {
         freqIdx_[l] = nf_++;
         freqLabel_.push_back(l);
       }
-    nodeF_.assign(n, -1);
-    for (int v = 0; v < n; ++v) nodeF_[v] = freqIdx_[f_.label[v]];
+    ns_ = nf_ + 1;
+    nodeF_.assign(n, nf_);
+    for (int v = 0; v < n; ++v)
+      if (freqIdx_[f_.label[v]] >= 0) nodeF_[v] = freqIdx_[f_.label[v]];
     preparePairs(depth);
     // a pattern never has more nodes than the largest tree, nor a rightmost path longer than the deepest
     const int levels = std::min(maxTree, p_.maxSize > 0 ? p_.maxSize : maxTree) + 1;
     levels_.resize(static_cast<size_t>(levels));
     index_.init(maxDepth + 1, std::max(nf_, 1));
-    const int64_t cells = static_cast<int64_t>(maxDepth + 1) * std::max(nf_, 1);
+    const int64_t cells = static_cast<int64_t>(maxDepth + 1) * ns_;
     twoPass_ = cells <= (int64_t(1) << 22);
     if (twoPass_) {
       count_.assign(static_cast<size_t>(cells), 0);
       lastTree_.assign(static_cast<size_t>(cells), -1);
+      focus_.assign(static_cast<size_t>(cells), 0);
     }
   }
 
@@ -198,15 +205,15 @@ class Miner {
     for (int v = 0; v < n; ++v) work += p_.induced ? 1 : depth[v];
     prune_ = nf_ > 0 && nf_ <= 1024 && work <= 200000000LL;
     if (!prune_) return;
-    const size_t cells = static_cast<size_t>(nf_) * nf_;
+    const size_t cells = static_cast<size_t>(nf_) * ns_;
     std::vector<int> count(cells, 0), last(cells, -1);
     for (int v = 0; v < n; ++v) {
       const int b = nodeF_[v];
-      if (b < 0) continue;
+      if (b == nf_) continue;
       for (int u = f_.parent[v]; u >= 0; u = p_.induced ? -1 : f_.parent[u]) {
         const int a = nodeF_[u];
-        if (a < 0) continue;
-        const size_t c = static_cast<size_t>(a) * nf_ + b;
+        if (a == nf_) continue;
+        const size_t c = static_cast<size_t>(a) * ns_ + b;
         if (last[c] != treeOf_[v]) {
           last[c] = treeOf_[v];
           ++count[c];
@@ -228,6 +235,7 @@ class Miner {
       nb.f = fi;
       nb.support = 0;
       nb.lastTree = -1;
+      nb.focus = false;
       nb.rows.clear();
       nb.trees.clear();
       index_.set(d, fi, slot);
@@ -241,6 +249,7 @@ class Miner {
     if (t != b.lastTree) {
       b.lastTree = t;
       ++b.support;
+      if (t == p_.focus) b.focus = true;
       if (p_.trees) b.trees.push_back(t);
     }
   }
@@ -264,8 +273,10 @@ class Miner {
     lv.used = 0;
   }
 
+  bool frequent(const Bucket& b) const { return b.support >= p_.minSupport && (p_.focus < 0 || b.focus); }
+
   bool emit(const std::vector<int>& code, int size, const Bucket& b) {
-    if (b.support < p_.minSupport) return true;
+    if (!frequent(b)) return true;
     if (p_.maxPatterns > 0 && static_cast<int64_t>(out_.patterns.size()) >= p_.maxPatterns) {
       out_.truncated = true;
       stop_ = true;
@@ -293,7 +304,7 @@ class Miner {
     lv.anyOk.assign(static_cast<size_t>(k), ok == nullptr ? 1 : 0);
     if (ok != nullptr)
       for (int d = 0; d < k; ++d)
-        for (int f = 0; f < nf_ && !lv.anyOk[d]; ++f) lv.anyOk[d] = ok[static_cast<size_t>(d) * nf_ + f];
+        for (int f = 0; f < nf_ && !lv.anyOk[d]; ++f) lv.anyOk[d] = ok[static_cast<size_t>(d) * ns_ + f];
     const int* prev = nullptr;
     const size_t n = rows.size();
     for (size_t i = 0; i < n; i += static_cast<size_t>(stride)) {
@@ -318,17 +329,23 @@ class Miner {
         }
         if (!lv.anyOk[d]) continue;
         const int keep = full_ ? stride : d + 1;
-        const char* okd = ok != nullptr ? ok + static_cast<size_t>(d) * nf_ : nullptr;
-        if (p_.induced) {
-          for (int v = lo; v <= top; v = scopeEnd_[v] + 1) {
-            const int fi = nodeF_[v];
-            if (fi >= 0 && (okd == nullptr || okd[fi])) visit(d, fi, row, keep, v, t);
+        const int* nodeF = nodeF_.data();
+        const int* scope = scopeEnd_.data();
+        if (ok != nullptr) {  // the last column of ok is 0: labels that are not frequent never pass
+          const char* okd = ok + static_cast<size_t>(d) * ns_;
+          if (p_.induced) {
+            for (int v = lo; v <= top; v = scope[v] + 1)
+              if (okd[nodeF[v]]) visit(d, nodeF[v], row, keep, v, t);
+          } else {
+            for (int v = lo; v <= top; ++v)
+              if (okd[nodeF[v]]) visit(d, nodeF[v], row, keep, v, t);
           }
+        } else if (p_.induced) {
+          for (int v = lo; v <= top; v = scope[v] + 1)
+            if (nodeF[v] != nf_) visit(d, nodeF[v], row, keep, v, t);
         } else {
-          for (int v = lo; v <= top; ++v) {
-            const int fi = nodeF_[v];
-            if (fi >= 0 && (okd == nullptr || okd[fi])) visit(d, fi, row, keep, v, t);
-          }
+          for (int v = lo; v <= top; ++v)
+            if (nodeF[v] != nf_) visit(d, nodeF[v], row, keep, v, t);
         }
       }
       prev = row;
@@ -351,20 +368,27 @@ class Miner {
     if (twoPass_) {
       touched_.clear();
       scan(lv, rm, rows, stride, allowed, [this](int d, int fi, const int*, int, int, int t) {
-        const size_t cell = static_cast<size_t>(d) * nf_ + fi;
+        const size_t cell = static_cast<size_t>(d) * ns_ + fi;
         if (lastTree_[cell] != t) {
           if (lastTree_[cell] < 0) touched_.push_back(cell);
           lastTree_[cell] = t;
           ++count_[cell];
+          if (t == p_.focus) focus_[cell] = 1;
         }
       });
-      lv.frequent.assign(static_cast<size_t>(k) * nf_, 0);
+      lv.frequent.assign(static_cast<size_t>(k) * ns_, 0);
+      bool any = false;
       for (size_t cell : touched_) {
-        if (count_[cell] >= p_.minSupport) lv.frequent[cell] = 1;
+        if (count_[cell] >= p_.minSupport && (p_.focus < 0 || focus_[cell])) {
+          lv.frequent[cell] = 1;
+          any = true;
+        }
         count_[cell] = 0;
         lastTree_[cell] = -1;
+        focus_[cell] = 0;
       }
-      scan(lv, rm, rows, stride, lv.frequent.data(),
+      if (any)  // collect the occurrences of the frequent extensions only
+        scan(lv, rm, rows, stride, lv.frequent.data(),
            [this, &lv](int d, int fi, const int* row, int keep, int v, int t) { add(lv, d, fi, row, keep, v, t); });
       sortLevel(lv, k);
     } else {
@@ -372,16 +396,16 @@ class Miner {
            [this, &lv](int d, int fi, const int* row, int keep, int v, int t) { add(lv, d, fi, row, keep, v, t); });
       sortLevel(lv, k);
       if (prune_) {
-        lv.frequent.assign(static_cast<size_t>(k) * nf_, 0);
+        lv.frequent.assign(static_cast<size_t>(k) * ns_, 0);
         for (size_t i = 0; i < lv.used; ++i)
-          if (lv.buckets[i].support >= p_.minSupport)
-            lv.frequent[static_cast<size_t>(lv.buckets[i].d) * nf_ + lv.buckets[i].f] = 1;
+          if (frequent(lv.buckets[i]))
+            lv.frequent[static_cast<size_t>(lv.buckets[i].d) * ns_ + lv.buckets[i].f] = 1;
       }
     }
     std::vector<int> childCode, childRm;
     for (size_t i = 0; i < lv.used && !stop_; ++i) {
       Bucket& b = lv.buckets[i];
-      if (b.support < p_.minSupport) continue;
+      if (!frequent(b)) continue;
       childCode = code;
       for (int up = k - 1; up > b.d; --up) childCode.push_back(-1);
       childCode.push_back(freqLabel_[b.f]);
@@ -392,9 +416,9 @@ class Miner {
         if (prune_) {
           // P + (d, x) + (d', y) without x is P + (d', y) for d' <= d; below x, the pair (x, y) must be frequent
           Level& next = levels_[static_cast<size_t>(size + 1)];
-          next.allowed.assign(lv.frequent.begin(), lv.frequent.begin() + static_cast<long>(b.d + 1) * nf_);
-          next.allowed.insert(next.allowed.end(), pairOk_.begin() + static_cast<long>(b.f) * nf_,
-                              pairOk_.begin() + static_cast<long>(b.f + 1) * nf_);
+          next.allowed.assign(lv.frequent.begin(), lv.frequent.begin() + static_cast<long>(b.d + 1) * ns_);
+          next.allowed.insert(next.allowed.end(), pairOk_.begin() + static_cast<long>(b.f) * ns_,
+                              pairOk_.begin() + static_cast<long>(b.f + 1) * ns_);
         }
         grow(childCode, childRm, size + 1, b.rows, full_ ? size + 1 : b.d + 2);
       }

@@ -19,7 +19,8 @@ namespace tasks {
  *  - maxSize: largest pattern, in nodes (0, the default, is no limit).
  *  - maxPatterns: stop after this many patterns and set MineResult::truncated (0, the default, is no limit).
  *  - trees: record the trees containing each pattern (default false).
- *  - embeddings: record every embedding of each pattern (default false; meant for small forests). */
+ *  - embeddings: record every embedding of each pattern (default false; meant for small forests).
+ *  - focus: a tree index; when >= 0 only the patterns occurring in that tree are mined (default -1). */
 struct MinerParams {
   /** \brief Minimum number of trees containing a pattern (>= 1). */
   int minSupport = 1;
@@ -33,6 +34,8 @@ struct MinerParams {
   bool trees = false;
   /** \brief Record every embedding of each pattern (node images in the pattern's preorder). */
   bool embeddings = false;
+  /** \brief When >= 0, only patterns that occur in this tree (an incremental update after adding it). */
+  int focus = -1;
 };
 
 /** \brief A frequent pattern. */
