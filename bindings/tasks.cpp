@@ -67,7 +67,7 @@ void bind_tasks(py::module_& m) {
   m.def(
       "mine",
       [](const Forest& f, int minSupport, bool induced, int maxSize, int64_t maxPatterns, bool trees,
-         bool embeddings) {
+         bool embeddings, int focus, int minSize) {
         MinerParams p;
         p.minSupport = minSupport;
         p.induced = induced;
@@ -75,6 +75,8 @@ void bind_tasks(py::module_& m) {
         p.maxPatterns = maxPatterns;
         p.trees = trees;
         p.embeddings = embeddings;
+        p.focus = focus;
+        p.minSize = minSize;
         MineResult r;
         {
           py::gil_scoped_release release;
@@ -87,6 +89,7 @@ void bind_tasks(py::module_& m) {
         return py::make_tuple(out, r.truncated);
       },
       py::arg("forest"), py::arg("min_support"), py::arg("induced") = false, py::arg("max_size") = 0,
-      py::arg("max_patterns") = 0, py::arg("trees") = false, py::arg("embeddings") = false,
+      py::arg("max_patterns") = 0, py::arg("trees") = false, py::arg("embeddings") = false, py::arg("focus") = -1,
+      py::arg("min_size") = 1,
       "-> ([(code, size, support, trees | None, embeddings | None)], truncated)");
 }

@@ -276,7 +276,7 @@ class Miner {
   bool frequent(const Bucket& b) const { return b.support >= p_.minSupport && (p_.focus < 0 || b.focus); }
 
   bool emit(const std::vector<int>& code, int size, const Bucket& b) {
-    if (!frequent(b)) return true;
+    if (!frequent(b) || size < p_.minSize) return true;
     if (p_.maxPatterns > 0 && static_cast<int64_t>(out_.patterns.size()) >= p_.maxPatterns) {
       out_.truncated = true;
       stop_ = true;

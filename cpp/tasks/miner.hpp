@@ -16,7 +16,8 @@ namespace tasks {
  *  - induced: false (default) mines embedded subtrees (a pattern edge maps to an ancestor-descendant pair),
  *    true induced ones (a pattern edge maps to a parent-child edge). Both are ordered: the left-to-right
  *    order of siblings (the preorder) is preserved.
- *  - maxSize: largest pattern, in nodes (0, the default, is no limit).
+ *  - maxSize: largest pattern, in nodes (0, the default, is no limit); minSize: smallest pattern reported
+ *    (default 1; smaller patterns are still extended).
  *  - maxPatterns: stop after this many patterns and set MineResult::truncated (0, the default, is no limit).
  *  - trees: record the trees containing each pattern (default false).
  *  - embeddings: record every embedding of each pattern (default false; meant for small forests).
@@ -28,6 +29,8 @@ struct MinerParams {
   bool induced = false;
   /** \brief Largest pattern in nodes; 0 is no limit. */
   int maxSize = 0;
+  /** \brief Smallest pattern reported, in nodes (smaller ones are still grown); default 1. */
+  int minSize = 1;
   /** \brief Stop after this many patterns; 0 is no limit. */
   int64_t maxPatterns = 0;
   /** \brief Record the trees that contain each pattern. */

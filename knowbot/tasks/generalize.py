@@ -211,13 +211,17 @@ class Fragment:
 
 def _fragment(info: _TaskInfo, task: int, vertices: Sequence[int]) -> Fragment:
     pos = {v: k for k, v in enumerate(vertices)}
-    executable = not any(v in info.refs for v in vertices)
+    executable = not (info.refs and any(v in info.refs for v in vertices))
     internal = []
     exits = []
     targets: set[int] = set()
+    preds = info.preds
     for k, v in enumerate(vertices):
-        if k and executable and any(u not in pos for u in info.preds[v]):
-            executable = False  # entered from outside other than at the root
+        if k and executable:
+            for u in preds[v]:
+                if u not in pos:
+                    executable = False  # entered from outside other than at the root
+                    break
         for dst, kind in info.succs[v]:
             j = pos.get(dst)
             if j is None:
@@ -372,8 +376,10 @@ class TaskLibrary:
         if any(t.name == task.name for t in self.tasks_):
             raise KnowbotError(f"the library already has a task called {task.name!r}")
         validate_tasks([task], self.catalogue, self.targets())
-        inst = expand_references(task, self.targets()) if task.references() else task
-        inst.validate(self.catalogue)
+        inst = task
+        if task.references():
+            inst = expand_references(task, self.targets())
+            inst.validate(self.catalogue)
         info = _TaskInfo(inst)
         tid = len(self.tasks_)
         self.tasks_.append(inst)
@@ -386,28 +392,33 @@ class TaskLibrary:
         occurrences into the pattern states. Returns the keys that changed."""
         try:
             raw, truncated = _core_mine(self._forest, self.support, self.max_patterns,
-                                        -1 if focus is None else focus)
+                                        -1 if focus is None else focus, self.min_length)
         except ValueError as e:
             raise KnowbotError(str(e)) from None
         if truncated:
             raise KnowbotError(f"mining the library found more than {self.max_patterns} patterns: raise the "
                                "support or max_patterns")
         starts = self._forest.starts
+        start_of = starts.tolist()
+        label = self._labels.label
         changed: set[str] = set()
         for code, size, _sup, _trees, emb in raw:
             if size < self.min_length:
                 continue
-            tree = TaskTree.from_code(code, self._labels)
-            key = tree.text()
+            key = " ".join(label(x) if x >= 0 else "-1" for x in code)
             st = self._states.get(key)
-            rows = emb.reshape(-1, size)
-            tids = starts.searchsorted(rows[:, 0], side="right") - 1
+            rows = emb.reshape(-1, size).tolist()
+            tids = starts.searchsorted([r[0] for r in rows], side="right").tolist()
             if st is None:
-                st = self._states[key] = _PatternState(key, tree)
+                st = self._states[key] = _PatternState(key, TaskTree.from_code(code, self._labels))
                 pick = range(len(rows))
             else:
-                pick = [i for i in range(len(rows)) if tids[i] == focus]
-            occ = [(int(tids[i]), [int(x) - int(starts[tids[i]]) for x in rows[i]]) for i in pick]
+                pick = [i for i in range(len(rows)) if tids[i] - 1 == focus]
+            occ = []
+            for i in pick:
+                t = tids[i] - 1
+                base = start_of[t]
+                occ.append((t, [x - base for x in rows[i]]))
             if self._fold(st, occ):
                 changed.add(key)
         return changed
@@ -505,23 +516,27 @@ class TaskLibrary:
         counts = st.counts[shape]
         total = len(same)
         ground = total >= self.min_observations
+        need = self.ground_threshold * total - 1e-9
         for k, v in enumerate(graph.vertices):
             for pname in sorted(v.params):
                 c = counts[(k, pname)]
-                value, top = max(c.items(), key=lambda kv: kv[1])
-                grounded = ground and top >= self.ground_threshold * total - 1e-9
+                if len(c) == 1:
+                    (value, top), = c.items()
+                else:
+                    value, top = max(c.items(), key=_second)
+                grounded = ground and top >= need
                 if not grounded:
                     open_keys.append((v.id, pname))
                 params.append(GeneralParam(v.id, pname, self._ptype(v, pname), grounded,
                                            value if grounded else None, tuple(c.items())))
-        okey = (shape, tuple(open_keys))
+        okey = (shape, tuple(open_keys), name)
         skeleton = st.graphs.get(okey)
         if skeleton is None:
             drop = set(open_keys)
-            skeleton = st.graphs[okey] = [Vertex(v.id, v.type, v.action,
-                                                 {n: x for n, x in v.params.items() if (v.id, n) not in drop})
-                                          for v in graph.vertices]
-        g = GIG(name, st.key, InstructionGraph(name, skeleton, graph.edges, 1, graph.robot),
+            skeleton = st.graphs[okey] = InstructionGraph(
+                name, [Vertex(v.id, v.type, v.action, {n: x for n, x in v.params.items() if (v.id, n) not in drop})
+                       for v in graph.vertices], graph.edges, 1, graph.robot)
+        g = GIG(name, st.key, skeleton,
                 tuple((p + 1, kind) for p, kind in rep.exits), tuple(params), order, len(st.tasks), len(same),
                 tuple(dict.fromkeys(self.tasks_[f.task].name for fr in st.frags.values() for f in fr)), st.full)
         st.gig = g
@@ -645,11 +660,11 @@ class _Targets(Mapping):
         return len(set(self._tasks) | set(self._lib._by_name))
 
 
-def _core_mine(forest: Forest, support: int, max_patterns: int, focus: int):
-    """The induced patterns with every embedding (the C++ miner's raw output)."""
+def _core_mine(forest: Forest, support: int, max_patterns: int, focus: int, min_size: int):
+    """The induced patterns of at least ``min_size`` nodes with every embedding (the miner's raw output)."""
     from knowbot._core import tasks
 
-    return tasks.mine(forest._f, support, True, 0, max_patterns, False, True, focus)
+    return tasks.mine(forest._f, support, True, 0, max_patterns, False, True, focus, min_size)
 
 
 def generalize_tasks(tasks: Iterable[InstructionGraph], catalogue: Catalogue | None = None, *, support: int = 2,
@@ -699,6 +714,10 @@ def expand_references(ig: InstructionGraph, targets: Mapping[str, Any], *, _path
         else:
             edges.append(Edge(e.src, dst, e.kind))
     return InstructionGraph(ig.name, verts, edges, entry.get(ig.initial, ig.initial), ig.robot)
+
+
+def _second(kv: tuple[Any, int]) -> int:
+    return kv[1]
 
 
 def _hashable(v: Any) -> Any:

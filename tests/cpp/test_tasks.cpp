@@ -117,6 +117,12 @@ void testRepeatedLabelsAndOptions() {
   p.maxSize = 2;
   for (const auto& pat : mine(f, p).patterns) CHECK(pat.size <= 2);
   p.maxSize = 0;
+  p.minSize = 3;
+  MineResult big = mine(f, p);
+  CHECK(big.patterns.size() == 2);  // 7 7 7 and 7 7 -1 7, grown through the smaller ones
+  for (const auto& pat : big.patterns) CHECK(pat.size == 3);
+  p.minSize = 1;
+  p.maxSize = 0;
   p.focus = 0;  // only the chain's patterns
   auto sf = supports(mine(f, p));
   CHECK(sf.count("7 7 7") && sf.count("7 7 -1 7") == 0 && sf["7 7"] == 2);
