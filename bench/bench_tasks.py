@@ -8,7 +8,8 @@
 * generalising the 30-task library S_r (``TaskLibrary.fit``, one mining of the whole forest); target
   under 50 ms;
 * an autocomplete step with a library of at least 1,000 GIGs (synthetic Baxter tasks made of shared
-  fragments); target under 1 ms.
+  fragments), while teaching new tasks made of the same fragments (proposals are declined, so
+  teaching goes on); target under 1 ms.
 
 Each figure is the best of --repeat runs; wall time and CPU time (``time.process_time``) are both kept,
 since the machine is shared. Run it on one core (``make bench`` uses ``taskset -c 0``).
@@ -91,7 +92,8 @@ def bench_generalize(repeat: int) -> dict[str, Any]:
     cat = Catalogue.load()
     tasks = load_task_set("s_r", cat)
     TaskLibrary(cat).fit(tasks)  # warm up (imports)
-    wall, cpu, lib = timed(lambda: TaskLibrary(cat).fit(tasks), repeat)
+    # fit, and build every GIG (they are built lazily; here all of them)
+    wall, cpu, lib = timed(lambda: (lambda lib: (lib.gigs_, lib)[1])(TaskLibrary(cat).fit(tasks)), repeat)
     lib_inc = TaskLibrary(cat)
     w0, c0 = time.perf_counter(), time.process_time()
     for t in tasks:
@@ -105,7 +107,8 @@ def bench_generalize(repeat: int) -> dict[str, Any]:
 def bench_autocomplete(min_gigs: int, sessions: int) -> dict[str, Any]:
     cat = Catalogue.load()
     lib = TaskLibrary(cat)
-    pool = synthetic_tasks(2000, seed=1)
+    pool = synthetic_tasks(2000 + sessions, seed=1)
+    probe, pool = pool[-sessions:], pool[:-sessions]  # new tasks made of the same fragments
     used = 0
     for t in pool:
         lib.add(t)
@@ -119,7 +122,6 @@ def bench_autocomplete(min_gigs: int, sessions: int) -> dict[str, Any]:
     w0 = time.perf_counter()
     ac._index()
     index_ms = (time.perf_counter() - w0) * 1e3
-    probe = synthetic_tasks(sessions, seed=2)
     steps, proposals = [], 0
     for t in probe:
         ac.reset()

@@ -18,9 +18,9 @@ over the values seen. ``TaskLibrary`` keeps the taught tasks and their GIGs: eve
 Example::
 
     lib = TaskLibrary(Catalogue.load(), support=2, min_length=2)
-    for task in load_tasks(SETS / "s_d.json"):
+    for task in load_task_set("s_d"):           # from knowbot.tasks
         lib.add(task)
-    print(len(lib.gigs_), lib.gigs_[0].name, [p.key for p in lib.gigs_[0].open_params])
+    print(len(lib), lib.gigs_[0].name, [p.key for p in lib.gigs_[0].open_params])
 """
 from __future__ import annotations
 
