@@ -11,12 +11,14 @@
   fragments), while teaching new tasks made of the same fragments (proposals are declined, so
   teaching goes on); target under 1 ms.
 
-Each figure is the best of --repeat runs; wall time and CPU time (``time.process_time``) are both kept,
-since the machine is shared. Run it on one core (``make bench`` uses ``taskset -c 0``).
+Each figure is the best of --repeat runs (after a garbage collection); wall time and CPU time
+(``time.process_time``) are both kept, since the machine is shared. Run it on one core (``make bench``
+uses ``taskset -c 0``).
 """
 from __future__ import annotations
 
 import argparse
+import gc
 import json
 import os
 import platform
@@ -37,6 +39,8 @@ def timed(fn: Callable[[], Any], repeat: int) -> tuple[float, float, Any]:
     """Best wall and best CPU seconds over ``repeat`` calls, and the last result."""
     walls, cpus, out = [], [], None
     for _ in range(repeat):
+        out = None
+        gc.collect()
         w, c = time.perf_counter(), time.process_time()
         out = fn()
         walls.append(time.perf_counter() - w)
@@ -119,26 +123,31 @@ def bench_autocomplete(min_gigs: int, sessions: int) -> dict[str, Any]:
     lib.gigs_  # GIGs are built lazily; a library in use has them built
     build_ms = (time.perf_counter() - w0) * 1e3
     ac = Autocompleter(lib, tau=0.3, random_state=0)
+    gc.collect()  # the garbage of the benchmarks before is not this one's to pay for
     w0 = time.perf_counter()
     ac._index()
     index_ms = (time.perf_counter() - w0) * 1e3
-    steps, proposals = [], 0
+    steps, cpu, proposals = [], [], 0
     for t in probe:
         ac.reset()
         b = TaskBuilder(t.name, "baxter")
         for v in t.vertices:
             b.step(v.action, dict(v.params))
+            c = time.thread_time()
             w = time.perf_counter()
             p = ac.observe(b)
             steps.append(time.perf_counter() - w)
+            cpu.append(time.thread_time() - c)
             if p is not None:
                 proposals += 1
                 ac.reject(p)
     steps_us = sorted(s * 1e6 for s in steps)
+    cpu_us = sorted(s * 1e6 for s in cpu)
     return {"library_tasks": used, "gigs": len(lib), "gig_build_ms": build_ms, "index_build_ms": index_ms,
             "steps": len(steps),
             "proposals": proposals, "step_median_us": statistics.median(steps_us),
-            "step_p99_us": steps_us[int(0.99 * (len(steps_us) - 1))], "step_max_us": steps_us[-1]}
+            "step_p99_us": steps_us[int(0.99 * (len(steps_us) - 1))], "step_max_us": steps_us[-1],
+            "step_cpu_max_us": cpu_us[-1]}
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -163,7 +172,8 @@ def main(argv: list[str] | None = None) -> int:
            "targets": {"mining_embedded_under_1.5s": emb["seconds"] < 1.5,
                        "mining_embedded_cpu_under_1.5s": emb["cpu_seconds"] < 1.5,
                        "generalize_under_50ms": gen["fit_ms"] < 50,
-                       "autocomplete_step_under_1ms": auto["step_max_us"] < 1000}}
+                       "autocomplete_step_under_1ms": auto["step_max_us"] < 1000,
+                       "autocomplete_step_cpu_under_1ms": auto["step_cpu_max_us"] < 1000}}
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=2) + "\n")
     print(f"mining {mining['trees']:,} trees ({mining['avg_nodes']:.2f} nodes each), support {mining['support']}:")
@@ -173,6 +183,7 @@ def main(argv: list[str] | None = None) -> int:
           f"(cpu {gen['fit_cpu_ms']:.1f} ms); 30 incremental adds {gen['incremental_30_adds_ms']:.1f} ms")
     print(f"autocomplete with {auto['gigs']} GIGs ({auto['library_tasks']} tasks): step median "
           f"{auto['step_median_us']:.1f} us, p99 {auto['step_p99_us']:.1f} us, max {auto['step_max_us']:.1f} us "
+          f"(cpu max {auto['step_cpu_max_us']:.1f} us) "
           f"over {auto['steps']} steps; building the GIGs {auto['gig_build_ms']:.1f} ms, the trie "
           f"{auto['index_build_ms']:.1f} ms")
     print(f"wrote {args.out}")
