@@ -72,14 +72,20 @@ add_library(knowbot_sim STATIC
 target_include_directories(knowbot_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_link_libraries(knowbot_sim PUBLIC Eigen3::Eigen knowbot_perception PRIVATE ${OpenCV_LIBS})
 target_compile_options(knowbot_sim PRIVATE -Wall -Wextra)
+add_library(knowbot_tasks STATIC
+  cpp/tasks/forest.cpp
+  cpp/tasks/miner.cpp)
+target_include_directories(knowbot_tasks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+target_compile_options(knowbot_tasks PRIVATE -Wall -Wextra)
 
 # ---- Python extension ------------------------------------------------------------------------
 if(KNOWBOT_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp bindings/petri.cpp
-                      bindings/planning.cpp bindings/perception.cpp bindings/sim.cpp)
-  target_link_libraries(_core PRIVATE knowbot_gridmap knowbot_petri knowbot_planning knowbot_perception knowbot_sim)
+                      bindings/planning.cpp bindings/perception.cpp bindings/sim.cpp bindings/tasks.cpp)
+  target_link_libraries(_core PRIVATE knowbot_gridmap knowbot_petri knowbot_planning knowbot_perception knowbot_sim
+                        knowbot_tasks)
   install(TARGETS _core LIBRARY DESTINATION knowbot)
   # the knowledge base's Prolog files travel with the package (knowbot.kb looks beside it)
   install(DIRECTORY prolog/ DESTINATION knowbot/prolog FILES_MATCHING PATTERN "*.pl")
@@ -100,6 +106,9 @@ if(KNOWBOT_BUILD_TESTS)
   add_executable(test_perception tests/cpp/test_perception.cpp)
   target_link_libraries(test_perception PRIVATE knowbot_perception knowbot_sim)
   add_test(NAME perception COMMAND test_perception WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  add_executable(test_tasks tests/cpp/test_tasks.cpp)
+  target_link_libraries(test_tasks PRIVATE knowbot_tasks)
+  add_test(NAME tasks COMMAND test_tasks)
 endif()
 
 if(KNOWBOT_BUILD_BENCH)

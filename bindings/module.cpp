@@ -8,6 +8,7 @@ void bind_petri(py::module_& m);
 void bind_planning(py::module_& m);
 void bind_perception(py::module_& m);
 void bind_sim(py::module_& m);
+void bind_tasks(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "knowbot's C++ core (private: use the knowbot package)";
@@ -21,4 +22,6 @@ PYBIND11_MODULE(_core, m) {
   bind_perception(perception);
   auto sim = m.def_submodule("sim", "The simulated RGB-D camera (cpp/sim)");
   bind_sim(sim);
+  auto tasks = m.def_submodule("tasks", "Forests of ordered labelled trees, Zaki's format, frequent subtree mining (cpp/tasks)");
+  bind_tasks(tasks);
 }

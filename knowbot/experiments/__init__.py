@@ -110,6 +110,7 @@ def _load_all() -> None:
     from knowbot.experiments import perception  # noqa: F401  (table-3.3, dot-detection, table-3.4, pose-error)
     from knowbot.experiments import profile  # noqa: F401  (registers figure-5.4, cdsr)
     from knowbot.experiments import speech  # noqa: F401  (registers rejection)
+    from knowbot.experiments import tasks  # noqa: F401  (registers table-4.3)
 
 
 _load_all()
