@@ -108,7 +108,9 @@ TopoGraph buildGraph(const OccupancyGrid& grid, const AreaResult& ar, const Cell
   g.area_node.assign(ar.areas.size() + 1, -1);
   for (const auto& a : ar.areas) g.area_node[a.id] = addNode("area", a.id, 0, -1, a.peak_col, a.peak_row);
 
-  // Doors: the areas on each side along the door's normal.
+  // Doors: the areas on each side along the door's normal. Only a door that joins two areas (free space
+  // of a different area on each side) is a location; the other entries (a window in an outer wall, a
+  // door inside one area) stay barriers of the segmentation but get no node and no edge.
   for (size_t k = 0; k < doors.size(); ++k) {
     const DoorSpec& d = doors[k];
     const double a = d.theta - grid.frame.origin_theta;
@@ -123,9 +125,9 @@ TopoGraph buildGraph(const OccupancyGrid& grid, const AreaResult& ar, const Cell
         if (lab) { side_area[s] = lab; side_pix[s] = r * W + c; }
       }
     }
+    if (!side_area[0] || !side_area[1] || side_area[0] == side_area[1]) continue;
     const int dn = addNode("door", side_area[0], side_area[1], static_cast<int>(k), d.col, d.row);
-    for (int s = 0; s < 2; ++s)
-      if (side_area[s] && !(s == 1 && side_area[1] == side_area[0])) connectSide(dn, side_area[s], side_pix[s], "cross_door");
+    for (int s = 0; s < 2; ++s) connectSide(dn, side_area[s], side_pix[s], "cross_door");
   }
 
   // Passages: where two areas touch directly, one node per connected stretch of their border.

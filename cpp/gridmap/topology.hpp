@@ -20,12 +20,14 @@ struct GraphParams {
   int min_passage_pixels = 3;      ///< border pixels two areas must share to make a passage, >= 1
 };
 
-/** \brief A node: kind is "area" (variable location), "door", "passage" or "entrance" (static locations). */
+/** \brief A node: kind is "area" (variable location), "door", "passage" or "entrance" (static locations).
+ *  A door spec is a node only when it joins two areas: within door_search of its centre along its normal,
+ *  free space of one area on one side and of another area on the other. */
 struct TopoNode {
   int id = 0;
   std::string kind;
-  int area = 0;       ///< area / entrance: its area; door / passage: the first area it joins (0 if none)
-  int area_b = 0;     ///< door / passage: the second area (0 if none)
+  int area = 0;       ///< area / entrance: its area; door / passage: the first area it joins
+  int area_b = 0;     ///< door / passage: the second area
   int door = -1;      ///< door: index of the door spec
   double col = 0, row = 0;
   int cell = -1;      ///< the cell the location lies in
@@ -48,7 +50,8 @@ struct TopoGraph {
   std::vector<int> shortestPath(int from, int to, double* length = nullptr) const;
 };
 
-/** \brief Builds the graph from the areas. \throws GridMapError on invalid parameters. */
+/** \brief Builds the graph from the areas; \p doors that join no two areas get no node.
+ *  \throws GridMapError on invalid parameters. */
 TopoGraph buildGraph(const OccupancyGrid& grid, const AreaResult& areas, const CellGrid& cells,
                      const std::vector<DoorSpec>& doors, const GraphParams& params);
 

@@ -3,8 +3,13 @@
  *  \brief Wall lines by a Hough transform at several resolutions on the occupied pixels.
  *
  *  The dominant wall direction phi (any angle, not only horizontal/vertical) defines the grid frame:
- *  u = col cos(phi) + row sin(phi), v = -col sin(phi) + row cos(phi). Wall lines are kept along the two
- *  grid axes and extended across the whole map; other strong directions are reported.
+ *  u = col cos(phi) + row sin(phi), v = -col sin(phi) + row cos(phi). It comes from a second Hough
+ *  transform on the outline of the occupied pixels (those next to a pixel that is not occupied, so a
+ *  thick wall is its two sides), each line weighted by its support: the pixels of its own runs of at
+ *  least min_wall_length, the lines taking their pixels strongest first. Raw votes would let the many
+ *  lines that cross thick walls at a shallow angle, or cross several walls, outweigh the walls.
+ *  Wall lines are kept along the two grid axes and extended across the whole map; other strong
+ *  directions are reported.
  */
 #include <vector>
 
@@ -17,7 +22,8 @@ namespace gridmap {
 struct WallParams {
   std::vector<int> scales{1, 2, 4};     ///< Hough resolutions: occupied mask max-pooled by these factors
   double theta_step_deg = 0.5;          ///< Hough angular resolution, (0, 5]
-  double min_wall_length = 20.0;        ///< votes (pixels on the line) a wall needs, > 0
+  double min_wall_length = 20.0;        ///< votes (pixels on the line) a wall needs, and the shortest run
+                                        ///< that supports a direction, > 0
   double direction_tolerance_deg = 3.0; ///< lines within this of a grid axis are walls of that axis, (0, 20]
   double min_line_spacing = 9.0;        ///< parallel walls closer than this are one wall, >= 2
   double secondary_fraction = 0.25;     ///< report a direction whose weight is at least this x the dominant
@@ -36,7 +42,7 @@ struct WallLine {
 struct WallResult {
   double theta = 0.0;                    ///< grid orientation phi, pixel frame, [-pi/4, pi/4)
   std::vector<double> directions;        ///< strong wall directions, pixel frame, [0, pi), strongest first
-  std::vector<double> direction_weights; ///< their Hough weight relative to the strongest
+  std::vector<double> direction_weights; ///< their support relative to the strongest
   std::vector<WallLine> lines;           ///< wall lines along the grid axes, merged across resolutions
   double u_min = 0, u_max = 0, v_min = 0, v_max = 0;  ///< extent of the image in the grid frame
 };

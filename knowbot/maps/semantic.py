@@ -28,7 +28,8 @@ STAGES = ("classify", "walls", "cells", "objects", "areas", "graph")
 class MapParams:
     """Parameters of the build, in metres (converted to pixels with the map's resolution).
 
-    min_wall_length: a wall needs this many metres of occupied pixels on its line (Hough votes).
+    min_wall_length: a wall needs this many metres of occupied pixels on its line (Hough votes); the
+        wall direction counts only straight runs of wall outline at least this long.
     min_line_spacing: parallel walls closer than this are one wall; the smallest cell side is at least this.
     door_ratio: automatic areas: two distance maxima are two rooms when the saddle between them is at
         most this fraction of the lower one (a door is much narrower than the rooms it joins).

@@ -45,6 +45,33 @@ GrayImage twoRooms(double rotate_deg = 0) {
   return g;
 }
 
+/** nx x ny rooms of rw x rh px with t-px walls (free 255, walls 0, unknown 192 outside), the layout
+ *  rotated by rotate_deg counter-clockwise on the image about the image centre. With doors, every inner
+ *  wall between two rooms has an 18-px opening in its middle. */
+GrayImage roomGrid(int nx, int ny, int rw, int rh, int t, double rotate_deg, bool doors) {
+  const double lw = nx * (rw + t) + t, lh = ny * (rh + t) + t;  // layout size
+  const double a = rotate_deg * kPi / 180, c = std::cos(a), s = std::sin(a);
+  GrayImage g;
+  g.width = static_cast<int>(std::ceil(std::fabs(lw * c) + std::fabs(lh * s))) + 20;
+  g.height = static_cast<int>(std::ceil(std::fabs(lw * s) + std::fabs(lh * c))) + 20;
+  g.pixels.assign(static_cast<size_t>(g.width) * g.height, 192);
+  for (int r = 0; r < g.height; ++r)
+    for (int col = 0; col < g.width; ++col) {
+      // Sample the unrotated layout at the inversely rotated point (rows grow downwards).
+      const double x = col + 0.5 - g.width / 2.0, y = r + 0.5 - g.height / 2.0;
+      const double ux = c * x - s * y + lw / 2, uy = s * x + c * y + lh / 2;
+      if (ux < 0 || uy < 0 || ux >= lw || uy >= lh) continue;
+      const double mx = std::fmod(ux, rw + t), my = std::fmod(uy, rh + t);
+      bool wall = mx < t || my < t;
+      if (doors && wall && ux >= t && uy >= t && ux < lw - t && uy < lh - t) {
+        if (mx < t && std::fabs(my - t - rh / 2.0) < 9) wall = false;
+        if (my < t && std::fabs(mx - t - rw / 2.0) < 9) wall = false;
+      }
+      g.pixels[static_cast<size_t>(r) * g.width + col] = wall ? 0 : 255;
+    }
+  return g;
+}
+
 BuildInput inputFor(const GrayImage& img) {
   BuildInput in;
   in.image = img;
@@ -212,6 +239,38 @@ void testTagsAndDoors() {
   CHECK(threw);
 }
 
+void testDoorsThatJoinNoAreas() {
+  // A real door in the gap, a window in the outer left wall (unknown outside) and a door entry in the
+  // middle of the left room: only the door that joins the two rooms is a node.
+  const GrayImage img = twoRooms();
+  BuildInput in = inputFor(img);
+  in.tags = {{170.5, 80.5}, {60.5, 60.5}};
+  DoorSpec door{120, 80, 0, 16}, window{40, 60, 0, 16}, inside{80.5, 100.5, 0, 10};
+  in.doors = {window, door, inside};
+  SemanticMapResult r = GridMapBuilder().build(in);
+  CHECK(r.areas.areas.size() == 2);
+  int n_door = 0;
+  for (const auto& n : r.graph.nodes)
+    if (n.kind == "door") {
+      ++n_door;
+      CHECK(n.door == 1);
+      CHECK(n.area != 0 && n.area_b != 0 && n.area != n.area_b);
+    }
+  CHECK(n_door == 1);
+  // area - entrance - door - entrance - area: four edges, two of them cross the door.
+  int cross = 0;
+  for (const auto& e : r.graph.edges) cross += e.behaviour == "cross_door";
+  CHECK(r.graph.edges.size() == 4 && cross == 2);
+  CHECK(r.graph.nodes.size() == 5);
+  // The window and the inner entry are still barriers of the segmentation.
+  CHECK(r.areas.barrier[60 * 240 + 40] == 1 || r.areas.barrier[60 * 240 + 39] == 1);
+  CHECK(r.areas.barrier[100 * 240 + 80] == 1);
+  // Without the real door, no door node at all.
+  in.doors = {window, inside};
+  r = GridMapBuilder().build(in);
+  for (const auto& n : r.graph.nodes) CHECK(n.kind != "door");
+}
+
 void testRotated() {
   const GrayImage img = twoRooms(30);
   BuildInput in = inputFor(img);
@@ -220,6 +279,37 @@ void testRotated() {
   // 30 degrees counter-clockwise on the image is -30 degrees in the pixel frame (rows grow downwards).
   CHECK(std::fabs(std::fabs(r.walls.theta) - kPi / 6) < 0.003);
   CHECK(r.areas.areas.size() == 2);
+}
+
+void testThickWalls() {
+  // Rooms with 1- to 5-px walls, axis-aligned and rotated: the grid follows the walls. With raw Hough
+  // votes, lines crossing the thick walls at a shallow angle (or crossing several walls) outvoted them.
+  for (int t : {1, 3, 4, 5})
+    for (double deg : {0.0, 17.0, -30.0})
+      for (int layout = 0; layout < 2; ++layout) {
+        const GrayImage img = layout == 0 ? roomGrid(1, 1, 100, 80, t, deg, false) : roomGrid(3, 2, 90, 70, t, deg, true);
+        const OccupancyGrid grid = classify(img, inputFor(img).frame, ClassifyParams{});
+        const WallResult w = detectWalls(grid, WallParams{});
+        // Counter-clockwise on the image is clockwise in the pixel frame (rows grow downwards). The walls
+        // of one room are 80-100 px long: their direction is known to a few tenths of a degree.
+        const double err = std::fabs(w.theta + deg * kPi / 180);
+        if (!(err < 0.5 * kPi / 180)) std::fprintf(stderr, "walls %d px, %g deg, layout %d: theta %.3f deg\n", t, deg, layout, w.theta * 180 / kPi);
+        CHECK(err < 0.5 * kPi / 180);
+        if (deg == 0.0) {
+          CHECK(w.theta == 0.0);  // the middle of the plateau of equally sharp projections
+          // A line on every wall, within the wall's thickness (axis 0: columns, axis 1: rows).
+          const int nx = layout == 0 ? 1 : 3, ny = layout == 0 ? 1 : 2, rw = layout == 0 ? 100 : 90, rh = layout == 0 ? 80 : 70;
+          const double lw = nx * (rw + t) + t, lh = ny * (rh + t) + t;
+          const double x0 = (img.width - lw) / 2, y0 = (img.height - lh) / 2;
+          for (int axis = 0; axis < 2; ++axis)
+            for (int k = 0; k <= (axis == 0 ? nx : ny); ++k) {
+              const double centre = (axis == 0 ? x0 + k * (rw + t) : y0 + k * (rh + t)) + t / 2.0;
+              bool found = false;
+              for (const auto& l : w.lines) found |= l.axis == axis && std::fabs(l.offset - centre) <= t / 2.0 + 1.0;
+              CHECK(found);
+            }
+        }
+      }
 }
 
 void testObjects() {
@@ -282,7 +372,8 @@ void testBadMaps() {
 int main() {
   const std::vector<std::pair<const char*, std::function<void()>>> tests = {
       {"classify", testClassify}, {"frame", testFrame}, {"walls_cells_areas_graph", testWallsCellsAreasGraph},
-      {"tags_and_doors", testTagsAndDoors}, {"rotated", testRotated}, {"objects", testObjects}, {"bad_maps", testBadMaps}};
+      {"tags_and_doors", testTagsAndDoors}, {"doors_that_join_no_areas", testDoorsThatJoinNoAreas}, {"rotated", testRotated},
+      {"thick_walls", testThickWalls}, {"objects", testObjects}, {"bad_maps", testBadMaps}};
   for (const auto& [name, fn] : tests) {
     const int before = failures;
     try {

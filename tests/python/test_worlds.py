@@ -381,16 +381,44 @@ def test_objects_and_people_land_in_their_rooms(name: str, built: dict[str, Sema
         assert label.get(int(sgm.area_labels[math.floor(row), math.floor(col)])) == PEOPLE_ROOMS[p.label], p.label
 
 
-@pytest.mark.parametrize("which", [
-    "office",
-    pytest.param("home", marks=pytest.mark.xfail(
-        reason="the core's wall detection (MapParams.min_wall_length 1 m) turns the home's cell grid to 45 deg: "
-               "short diagonal Hough lines through the 3-px walls outvote the walls (min_wall_length=2.0 gives 0 deg)",
-        strict=False)),
-])
+@pytest.mark.parametrize("which", ["office", "home"])
 def test_cell_grid_follows_the_walls(which: str, built: dict[str, SemanticGridMap]):
     theta = built[which].summary()["grid_theta_deg"]
     assert abs(theta) < 1.0, f"the walls are axis-aligned but the grid is at {theta} deg"
+
+
+def test_door_nodes_only_for_doors_that_join_two_areas(name: str, built: dict[str, SemanticGridMap]):
+    """Every door (Door, EmergencyDoor) joins the two rooms on its sides: one door node, on the areas found
+    0.4 m either side of it, with a cross_door edge to an entrance of each. A window (in an outer wall,
+    unknown outside) is a structural element of the map but no node of the graph."""
+    sgm, world = built[name], _world(name)
+    g = sgm.graph
+    if name == "office":
+        assert sum(d.concept == "Window" for d in world.doors) == 3
+    assert [d.label for d in sgm.doors] == [d.label for d in world.doors]  # all kept as structural elements
+    for d in world.doors:
+        nodes = [n for n in g.nodes if n.door == d.label]
+        if d.concept == "Window":
+            assert nodes == [], d.label
+            continue
+        assert len(nodes) == 1 and nodes[0].kind == "door" and nodes[0].name == d.label, d.label
+        n = nodes[0]
+        sides = []
+        for s in (-1, 1):
+            col, row = sgm.to_pixel(d.x + s * 0.4 * math.cos(d.theta), d.y + s * 0.4 * math.sin(d.theta))
+            sides.append(int(sgm.area_labels[math.floor(row), math.floor(col)]))
+        assert 0 not in sides and sides[0] != sides[1], (d.label, sides)
+        assert sorted(n.areas) == sorted(sides), d.label
+        incident = [e for e in g.edges if n.id in (e.a, e.b)]
+        assert len(incident) == 2 and all(e.behaviour == "cross_door" for e in incident), d.label
+        ends = [g.nodes[e.b if e.a == n.id else e.a] for e in incident]
+        assert all(m.kind == "entrance" for m in ends)
+        assert sorted(a for m in ends for a in m.areas) == sorted(sides), d.label
+    # No node is left dangling: every node has an edge, and the graph is connected.
+    linked = {e.a for e in g.edges} | {e.b for e in g.edges}
+    assert linked == {n.id for n in g.nodes}
+    first = g.nodes[0].name
+    assert all(g.shortest_path(first, n.id) is not None for n in g.nodes)
 
 
 # ---- (d) the commands file --------------------------------------------------------------------------
