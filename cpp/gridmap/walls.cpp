@@ -270,7 +270,11 @@ WallResult detectWalls(const OccupancyGrid& grid, const WallParams& p) {
     std::sort(peaks.rbegin(), peaks.rend());
     for (const auto& pk : peaks) {
       if (pk.first < p.secondary_fraction * peaks.front().first) break;
-      res.directions.push_back((pk.second + 0.5) * kPi / nb);
+      // The weighted mean angle of the window (a peak bin is the first of a plateau of equal sums).
+      double mean = 0;
+      for (int k = -half; k <= half; ++k) mean += k * h[(pk.second + k + nb) % nb];
+      mean /= pk.first;
+      res.directions.push_back(wrap((pk.second + 0.5 + mean) * kPi / nb, kPi));
       res.direction_weights.push_back(pk.first / peaks.front().first);
     }
   }
