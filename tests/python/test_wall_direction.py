@@ -56,8 +56,15 @@ def test_grid_follows_thick_walls(tmp_path: Path, layout: str, wall: int, deg: f
     img = rooms_image(1, 1, (100, 80), wall, deg, False) if layout == "room" else \
         rooms_image(3, 2, (90, 70), wall, deg, True)
     sgm = build_semantic_map(_load(tmp_path, img), automatic=True)
-    theta = sgm.summary()["grid_theta_deg"]  # map frame: counter-clockwise on the image is positive
+    summary = sgm.summary()
+    theta = summary["grid_theta_deg"]  # map frame: counter-clockwise on the image is positive
     assert abs(theta - deg) < 0.5, f"the walls are at {deg} deg, the grid at {theta} deg"
+    # The reported wall directions (the Hough evidence, at half and quarter resolution: a degree or so on
+    # walls of 4-5 m) are the walls' two directions.
+    dirs = summary["wall_directions_deg"]
+    assert len(dirs) == 2, dirs
+    for d in dirs:
+        assert min(abs((d - deg - k * 90 + 90) % 180 - 90) for k in (0, 1)) < 1.5, dirs
     if deg == 0.0:
         assert theta == 0.0
         if layout == "room":  # a wall line on each side wall, within the wall
