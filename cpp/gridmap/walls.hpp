@@ -5,9 +5,11 @@
  *  The dominant wall direction phi (any angle, not only horizontal/vertical) defines the grid frame:
  *  u = col cos(phi) + row sin(phi), v = -col sin(phi) + row cos(phi). It comes from a second Hough
  *  transform on the outline of the occupied pixels (those next to a pixel that is not occupied, so a
- *  thick wall is its two sides), each line weighted by its support: the pixels of its own runs of at
- *  least min_wall_length, the lines taking their pixels strongest first. Raw votes would let the many
- *  lines that cross thick walls at a shallow angle, or cross several walls, outweigh the walls.
+ *  thick wall is its two sides) at the reduced resolutions (scales >= 2), each line weighted by its
+ *  support: the pixels of its own runs of at least min_wall_length, the lines taking their pixels
+ *  strongest first; then refined at full resolution by the sharpness of the occupied pixels'
+ *  projections. Raw votes would let the many lines that cross thick walls at a shallow angle, or cross
+ *  several walls, outweigh the walls.
  *  Wall lines are kept along the two grid axes and extended across the whole map; other strong
  *  directions are reported.
  */

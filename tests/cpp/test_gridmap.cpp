@@ -295,6 +295,10 @@ void testThickWalls() {
         const double err = std::fabs(w.theta + deg * kPi / 180);
         if (!(err < 0.5 * kPi / 180)) std::fprintf(stderr, "walls %d px, %g deg, layout %d: theta %.3f deg\n", t, deg, layout, w.theta * 180 / kPi);
         CHECK(err < 0.5 * kPi / 180);
+        // With full resolution only, the direction comes from there.
+        WallParams full;
+        full.scales = {1};
+        CHECK(std::fabs(detectWalls(grid, full).theta + deg * kPi / 180) < 0.5 * kPi / 180);
         if (deg == 0.0) {
           CHECK(w.theta == 0.0);  // the middle of the plateau of equally sharp projections
           // A line on every wall, within the wall's thickness (axis 0: columns, axis 1: rows).
