@@ -200,6 +200,8 @@ def _choose(tour: Tour) -> list[tuple]:
     world_objs = {o.label: o for o in sim.world.objects}
     pairs = [(a.label, b.label) for i, a in enumerate(objs) for b in objs[i + 1:] if set(a.cells) & set(b.cells)
              and a.concept != b.concept]
+    # objects a user can point at from in front (not a small socket under a desk) first
+    pairs.sort(key=lambda p: min(world_objs[p[0]].width, world_objs[p[1]].width) < 0.3)
     steps: list[tuple] = []
     used: set[str] = set()
 
@@ -232,7 +234,7 @@ def _choose(tour: Tour) -> list[tuple]:
     by_concept: dict[str, list[str]] = {}
     for o in sim.world.objects:
         by_concept.setdefault(o.concept, []).append(o.label)
-    order = sorted(by_concept.items(), key=lambda kv: -len(kv[1]))
+    order = sorted(by_concept.items(), key=lambda kv: (-len(kv[1]) if world_objs[kv[1][0]].width >= 0.3 else 0))
     tagged = len(used)
     for concept, labels in order:
         for lab in labels[:3]:
