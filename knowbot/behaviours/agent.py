@@ -523,10 +523,6 @@ class Agent:
     def _recognize(self) -> None:
         s = self.state
         sig = s.signature
-        try:
-            g = self.kb.ground("the object", robot=(sig.x, sig.y))
-        except KnowbotError:
-            g = None
         near = []
         for inst in self.kb.instances():
             if self.kb.concept(inst["concept"])["top"] == "Object" and math.hypot(inst["x"] - sig.x, inst["y"] - sig.y) < 0.5:
@@ -536,7 +532,6 @@ class Agent:
             s.message = f"This is the {self._name(best['label'])}."
         else:
             s.message = "I do not know this object."
-        _ = g
 
 
 @dataclass

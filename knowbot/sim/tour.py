@@ -152,7 +152,7 @@ def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = N
                     learned.setdefault(inst["concept"], []).append(inst)
             rep = next((c for c, xs in sorted(learned.items(), key=lambda kv: -len(kv[1])) if len(xs) >= 2), None)
             if rep is not None:
-                w = OWN(rep)
+                w = own_word(rep)
                 tour.say(f"go to the {w}", "several known: the robot asks")
                 tour.say("any", "the closest one")
                 tour.say(f"go to the {w}", "again")
@@ -258,7 +258,8 @@ def _choose(tour: Tour) -> list[tuple]:
     return steps
 
 
-def OWN(concept: str) -> str:
+def own_word(concept: str) -> str:
+    """The usual word for a concept."""
     from knowbot.sim.users import OWN_WORDS
 
     return OWN_WORDS.get(concept, [concept.lower()])[0]

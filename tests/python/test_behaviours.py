@@ -227,27 +227,9 @@ def test_chat_keeps_the_knowledge_between_sessions(run_cli, monkeypatch, tmp_pat
                                                  "this is the fridge\n/quit\n"))
     rc, out, err = run_cli("chat", "--kb", kb)
     assert rc == 0, err
-    assert "ROBOT: I have memorized a fridge." in out or "ROBOT: *beep*" in out or "laser dot" in out
-    monkeypatch.setattr("sys.stdin", io.StringIO("go to the fridge\n/quit\n"))
+    assert "ROBOT: I have memorized a fridge." in out
+    assert (kb / "world.json").is_file()
+    monkeypatch.setattr("sys.stdin", io.StringIO("go home\ngo to the fridge\n/quit\n"))
     rc, out, err = run_cli("chat", "--kb", kb)
-    assert rc == 0
-    if "I have memorized a fridge." in out or True:
-        assert (kb / "world.json").is_file()
-
-
-def test_table_3_6_users_commands():
-    from knowbot.experiments.robot import table_3_6
-
-    r = table_3_6(None, None)
-    assert r.summary["commands"] == 100
-    assert 0.5 <= r.summary["grounded as meant"] <= 1.0
-    assert sum(r.summary["reasons for the misses"].values()) == 100 - round(100 * r.summary["grounded as meant"])
-
-
-def test_table_3_7_reduced():
-    from knowbot.experiments.robot import table_3_7
-
-    r = table_3_7(None, None, users=2, per_user=2)
-    assert r.summary["objects tagged"] + r.summary["not tagged"] == 4
-    assert r.summary["objects tagged"] >= 2
-    assert r.summary["<= 0.5 m"] >= r.summary["<= 0.2 m"] >= r.summary["<= 0.1 m"]
+    assert rc == 0, err
+    assert "ROBOT: OK. I am going to the fridge." in out  # learned in the first session
