@@ -236,13 +236,13 @@ SimFrame render(const SimScene& sc, const CameraModel& cam, const perception::Po
   for (const auto& o : sc.objects) {
     const double ext = o.shape == Shape::Box ? 0.5 * std::hypot(o.width, o.depth) : o.width / 2;
     Box2 b{H, -1, W, -1};
-    bool behind = false;
+    int behind = 0;  // corners behind the camera: all 8, the object is out of view; some, it spans the screen
     for (int k = 0; k < 8; ++k) {
       const Eigen::Vector3d pw(o.x + ((k & 1) ? ext : -ext), o.y + ((k & 2) ? ext : -ext), o.z + ((k & 4) ? o.height : 0));
       const Eigen::Vector3d pc = Twc * pw;
       if (pc.z() < 0.05) {
-        behind = true;
-        break;
+        ++behind;
+        continue;
       }
       const double u = cam.K.fx * pc.x() / pc.z() + cam.K.cx, v = cam.K.fy * pc.y() / pc.z() + cam.K.cy;
       b.c0 = std::min(b.c0, static_cast<int>(std::floor(u)) - 1);
@@ -250,7 +250,8 @@ SimFrame render(const SimScene& sc, const CameraModel& cam, const perception::Po
       b.r0 = std::min(b.r0, static_cast<int>(std::floor(v)) - 1);
       b.r1 = std::max(b.r1, static_cast<int>(std::ceil(v)) + 1);
     }
-    if (behind) b = {0, H - 1, 0, W - 1};
+    if (behind == 8) b = {H, -1, W, -1};
+    else if (behind > 0) b = {0, H - 1, 0, W - 1};
     b.r0 = std::max(0, b.r0);
     b.c0 = std::max(0, b.c0);
     b.r1 = std::min(H - 1, b.r1);
@@ -323,24 +324,33 @@ SimFrame render(const SimScene& sc, const CameraModel& cam, const perception::Po
     if (nz.enabled && facing < cos_graze) continue;
     truth[k] = static_cast<float>(z);
   }
+  // The nearest surface within edge_band pixels of each pixel (a separable minimum filter).
+  std::vector<double> near_t;
+  const bool edges = nz.enabled && nz.edge_missing > 0 && nz.edge_band > 0;
+  if (edges) {
+    std::vector<double> rows(N, kInf);
+    near_t.assign(N, kInf);
+    const int e = nz.edge_band;
+    for (int r = 0; r < H; ++r)
+      for (int c = 0; c < W; ++c) {
+        double m = kInf;
+        for (int cc = std::max(0, c - e); cc <= std::min(W - 1, c + e); ++cc) m = std::min(m, tbuf[r * W + cc]);
+        rows[r * W + c] = m;
+      }
+    for (int r = 0; r < H; ++r)
+      for (int c = 0; c < W; ++c) {
+        double m = kInf;
+        for (int rr = std::max(0, r - e); rr <= std::min(H - 1, r + e); ++rr) m = std::min(m, rows[rr * W + c]);
+        near_t[r * W + c] = m;
+      }
+  }
   for (int k = 0; k < N; ++k) {
     if (!std::isfinite(truth[k])) continue;
     double z = truth[k];
     if (nz.enabled) {
       if (nz.dropout > 0 && unif(rng) < nz.dropout) continue;
       // Far side of a depth edge: the projector's shadow and mixed pixels leave holes.
-      if (nz.edge_missing > 0 && nz.edge_band > 0) {
-        const int r = k / W, c = k % W;
-        bool edge = false;
-        for (int a = -nz.edge_band; a <= nz.edge_band && !edge; ++a)
-          for (int b = -nz.edge_band; b <= nz.edge_band && !edge; ++b) {
-            const int rr = r + a, cc = c + b;
-            if (rr < 0 || rr >= H || cc < 0 || cc >= W) continue;
-            const double t2 = tbuf[rr * W + cc];
-            if (std::isfinite(t2) && t2 < z - nz.edge_jump) edge = true;
-          }
-        if (edge && unif(rng) < nz.edge_missing) continue;
-      }
+      if (edges && near_t[k] < z - nz.edge_jump && unif(rng) < nz.edge_missing) continue;
       z += (nz.sigma0 + nz.sigma2 * (z - 0.4) * (z - 0.4)) * gauss(rng);
     }
     out.depth[k] = static_cast<float>(z);
