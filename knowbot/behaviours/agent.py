@@ -42,6 +42,11 @@ class DialogueState:
     message: str = ""
 
 
+#: What :meth:`Agent.hear` gets for speech the recogniser rejected: something was said (not silence), and
+#: nothing in it was understood.
+UNINTELLIGIBLE = "\u2047"
+
+
 class Agent:
     """A robot: its plans, its knowledge, its words.
 
@@ -301,7 +306,15 @@ class Agent:
                     if self.purpose != "memorize" and s.inbox and not agent.parser.parse(s.inbox[0]):
                         s.inbox.pop(0)
                     return Status.FINISHED
-                if s.inbox or now - self.t0 > self.timeout:
+                if s.inbox:
+                    # "this is the ..." said with no dot seen: the naming goes with the failed pointing (the
+                    # robot says it cannot see the dot); anything else is a new command, handled next
+                    grammars = active_grammars(self.ctx.contexts() if self.ctx else [])
+                    frames = agent.parser.parse(s.inbox[0], grammars) if self.purpose == "memorize" else []
+                    if frames and frames[0].name == "Being_in_category":
+                        s.inbox.pop(0)
+                    return Status.FINISHED
+                if now - self.t0 > self.timeout:
                     return Status.FINISHED
                 s.waiting = True
                 return Status.RUNNING
@@ -466,6 +479,7 @@ class Agent:
         for d in DETS:
             if words.startswith(d):
                 words = words[len(d):]
+        sig = self._sized(sig, words)
         kw: dict[str, Any] = dict(x=sig.x, y=sig.y, theta=sig.theta, size=[sig.width, sig.height, sig.depth],
                                   colour=sig.colour)
         try:
@@ -481,14 +495,25 @@ class Agent:
         except KnowbotError as e:
             s.memorize = _Failed(f"I cannot memorize it: {e.problem}")
 
+    def _sized(self, sig: Any, words: str) -> Any:
+        """The signature completed by the typical size of the class the user named (its depth, mostly)."""
+        try:
+            size = self.kb.concept(self.kb.resolve_concept(words)).get("size")
+        except KnowbotError:
+            return sig
+        if not size or len(size) != 3 or not hasattr(sig, "with_typical_size"):
+            return sig
+        return sig.with_typical_size(size[0], size[2])
+
     def _forget(self) -> None:
         g = self.state.grounding
         self.kb.forget(g.entities[0])
 
     def _update(self) -> None:
         s = self.state
-        sig = s.signature
-        self.kb.update(s.grounding.entities[0], x=sig.x, y=sig.y, theta=sig.theta)
+        label = s.grounding.entities[0]
+        sig = self._sized(s.signature, self.kb.instance(label)["concept"])
+        self.kb.update(label, x=sig.x, y=sig.y, theta=sig.theta)
 
     def _turn(self) -> None:
         f = self.state.command

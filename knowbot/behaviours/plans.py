@@ -65,7 +65,7 @@ def memorize_plan() -> PlanBuilder:
     dot, seen, unseen = b.sensing("waitdot_memorize", p, "DotDetected")
     b.goal(b.action("say_nodot", unseen).output)
     lab, labelled, unlabelled = b.sensing("listen_label", seen, "UserLabel")
-    b.context("CCategorize", enter=dot.end, leave=lab.end)
+    b.context("CCategorize", enter=dot.start, leave=lab.end)  # the user names it while pointing
     # no label: a label that does not parse, or silence: ask once more, then give up
     again, labelled2, none2 = b.sensing("listen_label", b.action("say_whatisit", unlabelled).output, "UserLabel")
     b.goal(b.action("say_nolabel", none2).output)

@@ -2,6 +2,9 @@
 knowledge base."""
 from __future__ import annotations
 
+import dataclasses
+import math
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -76,6 +79,33 @@ class InstanceSignature:
         return InstanceSignature(label, concept if concept is not None else self.concept, self.x, self.y, self.theta,
                                  self.width, self.height, self.depth, self.colour, self.mask, self.points, self.dot,
                                  self.z, self.colour_share, self.theta_source, self.shape, self.depth_observed)
+
+    def with_typical_size(self, width: Sequence[float] | None, depth: Sequence[float] | None) -> "InstanceSignature":
+        """The signature completed by its class's typical size ([min, max] of W and D, from the knowledge base).
+
+        One view of an object often misses its depth: a top or side seen at a grazing angle gives too short a
+        D, and an object seen only from the front has none (D is then the gap to a wall, or W). Once the user
+        has named the object, its class bounds that extent: an unseen D is brought into [Dmin, Dmax], a seen D
+        shorter than Dmin (with a W that fits the class, so the face seen is the front) is extended to Dmin.
+        The centre moves along the front's normal, away from the face seen, by half the change. Without a
+        range (``None``) or when D already fits, the signature is returned unchanged.
+        """
+        if depth is None or len(depth) != 2 or depth[0] is None or depth[1] is None:
+            return self
+        dmin, dmax = float(depth[0]), float(depth[1])
+        if self.shape != "box" or not 0 <= dmin <= dmax:
+            return self
+        if self.depth_observed:
+            fits_w = (width is None or len(width) != 2 or width[0] is None
+                      or 0.8 * float(width[0]) <= self.width <= 1.25 * float(width[1]))
+            d = max(self.depth, dmin) if fits_w else self.depth
+        else:
+            d = min(max(self.depth, dmin), dmax)
+        if abs(d - self.depth) < 1e-9:
+            return self
+        shift = (d - self.depth) / 2  # the front face stays where it was seen
+        c, s = math.cos(self.theta), math.sin(self.theta)
+        return dataclasses.replace(self, x=self.x - c * shift, y=self.y - s * shift, depth=d)
 
     def as_world_object(self):
         """The object as a :class:`knowbot.world.WorldObject` (the map layer's object entry).

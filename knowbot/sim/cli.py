@@ -18,6 +18,9 @@ def register(sub: Any, parser_class: type) -> None:
     d.add_argument("--world", default="office", help="office, home or a world file (default office)")
     d.add_argument("--out", default="out/tour", help="folder for transcript.txt, tour_map.png, knowledge/")
     d.add_argument("--seed", type=int, default=0)
+    d.add_argument("--voice", action="store_true",
+                   help="spoken: the user's lines synthesised by espeak-ng and recognised by pocketsphinx on the "
+                        "grammars of the active contexts, the robot's answers synthesised (WAVs in OUT/voice)")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=_demo)
     c = sub.add_parser("chat", help="talk to the simulated robot from the keyboard",
@@ -29,6 +32,11 @@ def register(sub: Any, parser_class: type) -> None:
     c.add_argument("--world", default="office", help="office, home or a world file (default office)")
     c.add_argument("--kb", default="out/chat_knowledge", help="where the world knowledge is kept")
     c.add_argument("--seed", type=int, default=0)
+    c.add_argument("--voice", action="store_true",
+                   help="spoken: a line naming a WAV file (a microphone recording) is recognised by pocketsphinx "
+                        "on the grammars of the active contexts; the robot answers aloud (the sound device when "
+                        "there is one) and in WAV files in --voice-out")
+    c.add_argument("--voice-out", default="out/chat_voice", help="where the robot's spoken answers are written")
     c.set_defaults(func=_chat)
 
 
@@ -44,12 +52,18 @@ def _demo(args: argparse.Namespace) -> int:
     from knowbot.sim.tour import run_tour
 
     prog = Progress("demo tour", delay=1.0)
-    r = run_tour(_world(args.world), seed=args.seed, out=args.out, progress=prog.step)
+    r = run_tour(_world(args.world), seed=args.seed, out=args.out, progress=prog.step, voice=args.voice)
     doc = {"world": r.world, "commands": r.commands, "wall_seconds": round(r.wall_seconds, 2),
            "sim_seconds": round(r.sim_seconds, 1), "learned": r.learned, "outputs": r.outputs,
-           "turns": [{"user": t.user, "robot": t.robot, "time": t.sim_time, "note": t.note} for t in r.turns]}
+           "turns": [{"user": t.user, "robot": t.robot, "time": t.sim_time, "note": t.note}
+                     | ({"heard": t.heard, "confidence": round(t.confidence, 3)} if t.heard is not None else {})
+                     for t in r.turns]}
+    heard = ""
+    if args.voice:
+        doc["heard_as_said"] = r.heard_as_said
+        heard = f"; {r.heard_as_said} of {r.commands} utterances recognised word for word"
     text = (r.transcript() + f"\n\n{r.commands} commands in {r.wall_seconds:.1f} s of wall time "
-            f"({r.sim_seconds:.0f} s simulated); learned {len(r.learned)} objects:\n"
+            f"({r.sim_seconds:.0f} s simulated){heard}; learned {len(r.learned)} objects:\n"
             + "\n".join(f"  {x['label']:22s} {x['concept']:18s} ({x['true_object']}, {x['error_m']:.2f} m off)"
                         for x in r.learned)
             + "\noutputs: " + ", ".join(r.outputs.values()))
@@ -60,7 +74,7 @@ def _demo(args: argparse.Namespace) -> int:
 def _chat(args: argparse.Namespace) -> int:
     from knowbot.sim.tour import Tour
 
-    tour = Tour(_world(args.world), seed=args.seed, kb_dir=args.kb)
+    tour = Tour(_world(args.world), seed=args.seed, kb_dir=args.kb, voice=args.voice, voice_dir=args.voice_out)
     known = len([i for i in tour.kb.instances() if tour.kb.concept(i["concept"])["top"] == "Object"
                  and not tour.kb.is_a(i["concept"], "Person")])
     print(f"knowbot chat: {args.world}; the robot knows {known} objects. Type a command, /help, or /quit.")
@@ -96,7 +110,20 @@ def _chat(args: argparse.Namespace) -> int:
                 x, y, th = tour.sim.robot.pose
                 print(f"(robot at {x:.1f}, {y:.1f}; you at {tour.user.position[0]:.1f}, {tour.user.position[1]:.1f})")
                 continue
-            for r in tour.agent.hear(text):
+            if tour.voice is not None and text.lower().endswith(".wav"):
+                try:
+                    h = tour.voice.hear(text)
+                except KnowbotError as e:
+                    print(f"({e})")
+                    continue
+                print(f"(heard: {h.text!r}, confidence {h.confidence:.2f})" if h.text
+                      else f"(nothing understood: {h.reason or 'rejected'})")
+                replies = h.replies
+            else:
+                replies = tour.agent.hear(text)
+                if tour.voice is not None:
+                    tour.voice.speak(replies)
+            for r in replies:
                 print(f"ROBOT: {r}")
             tour.user.stop_pointing() if not tour.agent.state.waiting else None
             sys.stdout.flush()

@@ -427,9 +427,13 @@ def perceive_pointed(sim: Simulation, *, frames: int = 5, purpose: str = "memori
         return None
     x, y, _ = sim.robot.pose
     d = math.hypot(act.spot[0] - x, act.spot[1] - y)
-    if d < 1.7 or d > 2.6:  # the robot moves to see the spot whole (1.7-2.6 m away, camera tilted down)
+    # The robot sees the spot whole from 1.7-2.6 m (camera tilted down), and sees the dot from the side the
+    # user points from (the user sees it): from within 30 degrees of the user's bearing from the spot.
+    towards_user = math.atan2(act.origin[1] - act.spot[1], act.origin[0] - act.spot[0])
+    off = _wrap(math.atan2(y - act.spot[1], x - act.spot[0]) - towards_user)
+    if d < 1.7 or d > 2.6 or abs(off) > math.pi / 6:
         for k in range(12):
-            a = math.atan2(y - act.spot[1], x - act.spot[0]) + (k + 1) // 2 * (1 if k % 2 else -1) * math.pi / 12
+            a = towards_user + (k + 1) // 2 * (1 if k % 2 else -1) * math.pi / 12
             vx, vy = act.spot[0] + 2.1 * math.cos(a), act.spot[1] + 2.1 * math.sin(a)
             if sim.clearance(vx, vy) > sim.robot_radius + 0.05:
                 r = sim.plan_path((x, y), (vx, vy), time_limit=0.2)

@@ -24,6 +24,8 @@ class Turn:
     sim_time: float
     pose: tuple[float, float, float]
     note: str = ""
+    heard: str | None = None   # with --voice: what the recogniser heard ("" rejected)
+    confidence: float | None = None
 
 
 @dataclass
@@ -39,10 +41,20 @@ class TourResult:
     def commands(self) -> int:
         return len(self.turns)
 
+    @property
+    def heard_as_said(self) -> int:
+        """With voice: the utterances the recogniser heard word for word."""
+        from knowbot.language.parse import tokenize
+
+        return sum(t.heard is not None and tokenize(t.heard) == tokenize(t.user) for t in self.turns)
+
     def transcript(self) -> str:
         out = []
         for t in self.turns:
             out.append(f"[{t.sim_time:6.1f} s] USER:  {t.user}" + (f"   ({t.note})" if t.note else ""))
+            if t.heard is not None:
+                out.append(f"{'':11s}HEARD: " + (f"{t.heard}  (confidence {t.confidence:.2f})" if t.heard
+                                                  else f"nothing understood (rejected, confidence {t.confidence:.2f})"))
             for r in t.robot:
                 out.append(f"{'':11s}ROBOT: {r}")
         return "\n".join(out)
@@ -58,7 +70,8 @@ def _empty_world(world: Any) -> Any:
 class Tour:
     """A robot, a knowledge base that knows only the map, and one simulated user, in a world."""
 
-    def __init__(self, world: Any, *, seed: int = 0, profile: Any = None, kb_dir: str | Path | None = None) -> None:
+    def __init__(self, world: Any, *, seed: int = 0, profile: Any = None, kb_dir: str | Path | None = None,
+                 voice: bool = False, voice_dir: str | Path | None = None) -> None:
         from knowbot.behaviours.agent import Agent
         from knowbot.kb import KnowledgeBase
         from knowbot.sim.simulator import Simulation, perceive_pointed
@@ -76,11 +89,21 @@ class Tour:
                            user_position=lambda: self.user.position, tick=self.sim.tick,
                            user_label=self.user.label)
         self.result = TourResult(str(getattr(self.sim.world, "path", "")))
+        self.voice = None
+        if voice:  # the user speaks (espeak-ng), the robot listens (pocketsphinx) and answers aloud
+            from knowbot.behaviours.voice import VoiceChannel
+
+            self.voice = VoiceChannel(self.agent, out_dir=voice_dir)
 
     def say(self, text: str, note: str = "") -> list[str]:
-        r = self.agent.hear(text)
+        heard = conf = None
+        if self.voice is not None:
+            h = self.voice.say_as_user(text)
+            r, heard, conf = h.replies, h.text, h.confidence
+        else:
+            r = self.agent.hear(text)
         self.result.turns.append(Turn(text, list(r), round(self.sim.time, 1), tuple(round(v, 2) for v in self.sim.robot.pose),
-                                      note))
+                                      note, heard, conf))
         return r
 
     def walk(self, label: str, *, follow: bool = True) -> None:
@@ -121,19 +144,23 @@ class Tour:
                         break
         if answer is not None and any("keep" in x for x in r):
             r = r + self.say(answer)
+        elif answer is not None and note and self.result.turns:  # the conflict the tour meant did not arise
+            self.result.turns[-1].note = "no conflict after all: the robot placed it in another cell"
         return r
 
 
 def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = None,
-             progress: Any = None) -> TourResult:
+             progress: Any = None, voice: bool = False) -> TourResult:
     """The scripted tour on a built-in world (office, home) or a world file. With ``out``, writes the
-    transcript, the semantic map with what was learned, and the robot's path as PNGs."""
+    transcript, the semantic map with what was learned, and the robot's path as PNGs. With ``voice``, the
+    user's lines are spoken (espeak-ng) and recognised (pocketsphinx, on the grammars of the active
+    contexts), and the robot's answers synthesised: the WAV files go to ``out/voice``."""
     from knowbot.sim import WORLDS, world_path
 
     t0 = time.perf_counter()
     if isinstance(world, str) and world in WORLDS and not Path(world).exists():
         world = world_path(world)
-    tour = Tour(world, seed=seed)
+    tour = Tour(world, seed=seed, voice=voice, voice_dir=Path(out) / "voice" if (voice and out) else None)
     sim, kb = tour.sim, tour.kb
     plan = _choose(tour)
     tour.say("hello robot", "small talk: not a command")
