@@ -70,6 +70,7 @@ bench: build
 	$(PIN) $(PY) bench/bench_perception.py --out bench/results/perception.json
 	$(PIN) $(PY) bench/bench_profile.py --out bench/results/profile.json
 	$(PIN) $(PY) bench/bench_tasks.py --out bench/results/tasks.json
+	$(PIN) $(PY) bench/bench_tour.py --out bench/results/tour.json
 
 clean:
 	rm -rf build out $(VENV)

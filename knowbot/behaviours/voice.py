@@ -89,8 +89,11 @@ class VoiceChannel:
         self._activate()
         r = self.recognizer.recognize(audio, sample_rate=sample_rate)
         text = "" if r.rejected else r.text
-        replies = self.agent.hear(text if text else UNINTELLIGIBLE)
-        h = Heard(text, float(r.confidence), bool(r.rejected), getattr(r, "reason", "") or "", list(replies),
+        reason = getattr(r, "reason", "") or ""
+        silent = r.rejected and any(k in reason for k in ("no speech", "empty audio", "too short"))
+        # silence stays silence (the robot goes on listening); other rejected speech is not understood
+        replies = self.agent.hear(text if text else ("" if silent else UNINTELLIGIBLE))
+        h = Heard(text, float(r.confidence), bool(r.rejected), reason, list(replies),
                   str(audio) if isinstance(audio, (str, Path)) else None)
         h.reply_audio = self.speak(replies)
         self.log.append(h)

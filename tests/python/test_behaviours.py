@@ -113,8 +113,8 @@ def test_memorize_dialogues(learner):
 
     # nothing pointed
     assert agent.hear("memorize") == ["I am ready to memorize an object."]
-    r = agent.hear("this is the cabinet")  # spoken without pointing
-    assert r[0].startswith("I cannot see the laser dot")
+    r = agent.hear("this is the cabinet")  # spoken without pointing: one answer, the naming is dropped
+    assert r == ["I cannot see the laser dot. Please point at the object and try again."]
     assert tag(Seen(15.0, 5.0), "plant") == ["*beep*", "I have memorized a plant."]  # lab1
     # the thesis's tables: a cabinet is known here, the user says book cabinet
     assert tag(Seen(28.6, 4.3), "cabinet")[-1] == "I have memorized a cabinet."  # office3
