@@ -12,13 +12,21 @@ from knowbot.progress import Progress
 
 
 @register("figure-5.4", "Fig. 5.4: interactions to execute 50 blocks-world commands vs sensing descriptors known")
-def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int = 50, seed: int = 0) -> ExperimentResult:
+def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int = 50, seed: int = 0,
+               cap: int = 400) -> ExperimentResult:
+    """``cap``: the descriptions after which a command is given up (counted as ``cap``); the protocol has
+    none ("repeated until the robot understood the command"), so it is set where it hardly ever binds:
+    the baseline that knows only a shared descriptor (height) succeeds with 1/3 per round of the six."""
     from knowbot.profile.blocks import BLOCKS_DESCRIPTORS, BlocksWorld, SimulatedUser
 
     names = [d.name for d in BLOCKS_DESCRIPTORS]
     ks = list(range(1, len(names) + 1))
+    # the baseline grounds directly: a word it cannot sense matches no block (thesis §5.1.2, the
+    # property is changed "for both approaches"); "two-step, ignore": the reading that drops such words
     worlds = {"descriptors": BlocksWorld(pipeline="descriptors", on_multi="random", effects=False),
-              "two-step": BlocksWorld(pipeline="two-step", on_multi="random", effects=False)}
+              "two-step": BlocksWorld(pipeline="two-step", on_multi="random", effects=False),
+              "two-step, ignore": BlocksWorld(pipeline="two-step", on_multi="random", effects=False,
+                                              unknown_words="ignore")}
     try:
         pool = worlds["descriptors"].all_commands()
         totals: dict[str, dict[int, list[int]]] = {p: {k: [] for k in ks} for p in worlds}
@@ -37,7 +45,7 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
                     user = SimulatedUser(random.Random(user_seed), adaptive=False)
                     total = 0
                     for i, c in enumerate(chosen):
-                        n, ok = user.run(w, c)
+                        n, ok = user.run(w, c, cap=cap)
                         total += n
                         failed[p] += not ok
                         curves[p][k][i] += total / runs
@@ -51,11 +59,13 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
     for k in ks:
         o, b = totals["descriptors"][k], totals["two-step"][k]
         mo, mb = statistics.fmean(o), statistics.fmean(b)
+        mi = statistics.fmean(totals["two-step, ignore"][k])
         uo = mo + statistics.fmean(answers["descriptors"][k])
         ub = mb + statistics.fmean(answers["two-step"][k])
         rows.append({"descriptors known": k, "ours (mean)": mo, "ours (sd)": statistics.pstdev(o),
                      "two-step (mean)": mb, "two-step (sd)": statistics.pstdev(b),
                      "fewer interactions": 1 - mo / mb if mb else 0.0,
+                     "two-step, unknown words ignored (mean)": mi, "fewer than that": 1 - mo / mi if mi else 0.0,
                      "utterances ours": uo, "utterances two-step": ub, "fewer utterances": 1 - uo / ub})
     few = [r for r in rows if r["descriptors known"] <= 2]
     summary = {
@@ -63,16 +73,19 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
         "reduction with 1 descriptor known": rows[0]["fewer interactions"],
         "reduction with 2 descriptors known": rows[1]["fewer interactions"],
         "reduction with all known": rows[-1]["fewer interactions"],
+        "reduction with 1 known against the baseline that ignores the words it cannot sense":
+            rows[0]["fewer than that"],
         "fewer utterances (descriptions and yes/no answers) with 1 known": rows[0]["fewer utterances"],
         "target (>= 50 % fewer interactions with few known) met at 1 known":
             "yes" if rows[0]["fewer interactions"] >= 0.5 else "no",
         "target met at 1 and 2 known": "yes" if all(r["fewer interactions"] >= 0.5 for r in few) else "no",
-        "commands not executed within 40 descriptions": dict(failed),
+        f"commands not executed within {cap} descriptions": dict(failed),
     }
     res = ExperimentResult(
         "figure-5.4", f"Fig. 5.4: interactions for {commands} commands (mean of {runs} runs) vs sensing descriptors known",
         ["descriptors known", "ours (mean)", "ours (sd)", "two-step (mean)", "two-step (sd)", "fewer interactions",
-         "utterances ours", "utterances two-step", "fewer utterances"],
+         "two-step, unknown words ignored (mean)", "fewer than that", "utterances ours", "utterances two-step",
+         "fewer utterances"],
         rows, summary=summary,
         reference="thesis Fig. 5.4: significantly fewer interactions with sensing descriptors; comparable when the "
                   "robot knows most descriptors; up to about 50 % fewer when it knows few",
@@ -80,6 +93,10 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
                "at random for each run; commands: every primitive x block x descriptor (150), 50 drawn per run",
                "interactions = descriptions the user gives (the command and every other description after the robot "
                "asks or acts on the wrong block); the user changes to a descriptor not used yet in that command",
+               "the two-step baseline grounds directly: a description with a word it cannot sense matches no block "
+               "(it says it does not see it, without knowing why) and the user changes the property, as the thesis "
+               "does for both approaches; the column 'unknown words ignored' is the baseline that drops such words "
+               "and picks among all the blocks instead",
                "both pipelines pick at random among several matching blocks (the thesis's baseline rule); ours also "
                "asks about words it cannot sense, learns them (sd_grounding, Bayes' rule over the counts), combines "
                "the descriptions of one command and leaves out the blocks the user said no to",
@@ -90,7 +107,8 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
 
         line_chart(out / "figure-5.4.png", {
             "sensing descriptors (ours)": (ks, [r["ours (mean)"] for r in rows]),
-            "two-step (ground directly)": (ks, [r["two-step (mean)"] for r in rows])},
+            "two-step (ground directly)": (ks, [r["two-step (mean)"] for r in rows]),
+            "two-step, unknown words ignored": (ks, [r["two-step, unknown words ignored (mean)"] for r in rows])},
             title=f"Fig. 5.4: interactions for {commands} commands, mean of {runs} runs",
             xlabel="sensing descriptors known", ylabel="interactions", hlines={f"{commands} commands": commands})
         idx = list(range(1, commands + 1))

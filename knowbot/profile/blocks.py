@@ -107,7 +107,7 @@ class BlocksWorld:
         known: the descriptors the robot senses (names of Table 5.1's: colour, shape, block_id, height,
             width, location); all of them by default.
         user: whose referring expressions the robot learns.
-        pipeline, on_multi, random_state: as :class:`ReferringDialogue`.
+        pipeline, on_multi, random_state, unknown_words: as :class:`ReferringDialogue`.
         blocks: the blocks (the five of §5.1.2 by default).
         effects: the primitives move the blocks (push, move); False keeps the table as it is (the
             experiment, whose commands describe the blocks where they first are).
@@ -115,7 +115,7 @@ class BlocksWorld:
 
     def __init__(self, known: Sequence[str] | None = None, *, user: str = "default", pipeline: str = "descriptors",
                  on_multi: str = "ask", random_state: int | None = None, blocks: Sequence[Block] | None = None,
-                 effects: bool = True) -> None:
+                 effects: bool = True, unknown_words: str = "fail") -> None:
         from knowbot.kb import KnowledgeBase
         from knowbot.kb.engine import PROLOG_DIR
         from knowbot.language import Lexicon, Parser
@@ -133,6 +133,7 @@ class BlocksWorld:
             self.held: str | None = None
             self.log: list[tuple[str, str]] = []
             self.user, self.pipeline, self.on_multi, self.effects = user, pipeline, on_multi, effects
+            self.unknown_words = unknown_words
             self._parse_cache: dict[Any, list[Any]] = {}
             self.reset(known, random_state=random_state)
         except BaseException:
@@ -158,7 +159,7 @@ class BlocksWorld:
             self.descriptors.forget(self.user)
         self.dialogue = ReferringDialogue(self.kb, self.descriptors, user=self.user, parser=self.parser,
                                           pipeline=self.pipeline, on_multi=self.on_multi, random_state=random_state,
-                                          parse_cache=self._parse_cache)
+                                          parse_cache=self._parse_cache, unknown_words=self.unknown_words)
 
     def close(self) -> None:
         self.kb.close()

@@ -26,6 +26,8 @@ def register(sub: Any, parser_class: type) -> None:
     b.add_argument("--pipeline", choices=("descriptors", "two-step"), default="descriptors",
                    help="descriptors (thesis §5.1) or two-step (the baseline: ground directly)")
     b.add_argument("--on-multi", choices=("ask", "random"), default="ask", help="several blocks match: ask or pick one")
+    b.add_argument("--unknown-words", choices=("fail", "ignore"), default="fail",
+                   help="two-step: a word the robot cannot sense matches nothing (fail, default) or is left out")
     b.add_argument("--seed", type=int, default=0, help="random seed of the picks")
     b.add_argument("--save", help="save the knowledge base (with what was learned) to this folder at the end")
     b.add_argument("--json", action="store_true", help="one JSON document per line of input")
@@ -127,7 +129,7 @@ def _blocks(args: argparse.Namespace) -> int:
 
     known = None if args.known is None else [k for k in args.known.split(",") if k.strip()]
     with BlocksWorld(known, user=args.user, pipeline=args.pipeline, on_multi=args.on_multi,
-                     random_state=args.seed) as w:
+                     random_state=args.seed, unknown_words=args.unknown_words) as w:
         def say(text: str) -> dict[str, Any]:
             return w.say(text).to_dict()
 

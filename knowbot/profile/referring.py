@@ -11,7 +11,12 @@ to an entity, ``sd_grounding(word, entity)`` is asserted (or its count raised) f
 the user's feedback on the action then raises or lowers the counts.
 
 :class:`ReferringDialogue` runs this dialogue for one user; ``pipeline="two-step"`` is the baseline of
-Fig. 5.4 (ground directly, words it cannot sense ignored, a random pick among several matches).
+Fig. 5.4 (ground directly, a random pick among several matches). Grounding directly, a description with a
+word the robot cannot sense matches nothing ("the cylindric block" when no shape is sensed: no block is
+known to be cylindric), so the robot says it does not see it — without knowing why — and the user
+describes the block another way (thesis §5.1.2: "when the robot wasn't able to understand an object
+attribute, the property was changed ... carried out for both approaches"). ``unknown_words="ignore"``
+is the other reading, a grounder that drops the words it cannot match and picks among the rest.
 """
 from __future__ import annotations
 
@@ -28,6 +33,7 @@ REFERRING_ELEMENTS = ("Theme", "Entity", "Item", "Sought_entity", "Phenomenon", 
                       "Container_portal", "Cotheme", "Goal", "Ground", "Location", "Source", "Recipient",
                       "Beneficiary", "Description")
 PIPELINES = ("descriptors", "two-step")
+UNKNOWN_WORDS = ("fail", "ignore")  # the two-step pipeline's words no descriptor has: match nothing, or dropped
 
 
 @dataclass
@@ -111,6 +117,9 @@ class ReferringDialogue:
             unknown words ignored, nothing learned).
         on_multi: several entities match: ``ask`` which one, or pick one at ``random`` (the baseline's
             rule, used by both pipelines in the Fig. 5.4 experiment).
+        unknown_words: the two-step pipeline's words no descriptor of the robot has: ``fail`` (grounded
+            directly, the description matches nothing: the robot does not see it) or ``ignore`` (left
+            out; the other words ground). The descriptors pipeline asks about them instead.
         random_state: seed of the random picks (ties of the Bayes rule, ``on_multi="random"``).
         parse_cache: a dict to keep parses in, shared by dialogues on the same parser (the parser is
             deterministic; experiments parse the same commands many times).
@@ -126,17 +135,19 @@ class ReferringDialogue:
 
     def __init__(self, kb: Any, descriptors: DescriptorKB, *, user: str = "default", parser: Any = None,
                  pipeline: str = "descriptors", on_multi: str = "ask", random_state: int | None = None,
-                 parse_cache: dict[Any, list[Any]] | None = None) -> None:
+                 parse_cache: dict[Any, list[Any]] | None = None, unknown_words: str = "fail") -> None:
         if pipeline not in PIPELINES:
             raise KnowbotError(f"pipeline is one of {', '.join(PIPELINES)}, not {pipeline!r}", field="pipeline")
         if on_multi not in ("ask", "random"):
             raise KnowbotError(f"on_multi is ask or random, not {on_multi!r}", field="on_multi")
+        if unknown_words not in UNKNOWN_WORDS:
+            raise KnowbotError(f"unknown_words is fail or ignore, not {unknown_words!r}", field="unknown_words")
         if parser is None:
             from knowbot.language import Lexicon, Parser
 
             parser = Parser(Lexicon.from_kb(kb))
         self.kb, self.descriptors, self.user = kb, descriptors, user
-        self.parser, self.pipeline, self.on_multi = parser, pipeline, on_multi
+        self.parser, self.pipeline, self.on_multi, self.unknown_words = parser, pipeline, on_multi, unknown_words
         self.psi = DescriptorExtractor(parser.lexicon)
         self.rng = random.Random(random_state)
         self._episode: _Episode | None = None
@@ -305,8 +316,8 @@ class ReferringDialogue:
             g.status = "ASK"
             g.asked = ([] if two_step else unknown) + [ex.head_words or " ".join(ex.tokens)]
             return g
-        if two_step:
-            return self._decide(g, a.now, [])
+        if two_step:  # grounded directly: a word it cannot sense matches no entity (or is dropped)
+            return self._decide(g, [] if unknown and self.unknown_words == "fail" else a.now, [])
         said += [w for w in known if w not in said]
         tried = ep.tried.setdefault(ex.element, [])
         tried += [w for w in unknown if w not in tried]

@@ -107,13 +107,33 @@ def test_primitives_change_the_table(w):
     assert w.log == [] and w.held is None
 
 
-def test_two_step_baseline_ignores_what_it_cannot_sense():
+def test_two_step_baseline_grounds_directly_so_a_word_it_cannot_sense_matches_nothing():
+    import random
+
     with BlocksWorld(["colour"], pipeline="two-step", on_multi="random", random_state=0) as b:
-        r = b.say("touch the cylindric block")
-        assert r.outcome.status == "ok" and r.outcome.elements[0].how == "choice"  # a random block
-        b.feedback(r.executed[1] == "block5")
-        assert b.descriptors.counts() == {}
+        r = b.say("touch the cylindric block")  # no block is known to be cylindric: the robot does not see it
+        assert r.outcome.status == "none" and r.executed is None and "cylindric" in r.message
+        assert "understand" not in r.message  # it cannot tell which word it lacks (ours names it)
         assert b.say("touch the red block").executed == ("touch", "block5")
+        b.feedback(True)
+        assert b.descriptors.counts() == {}  # nothing learned
+        r = b.say("touch the cylindric block")
+        assert r.outcome.status == "none"  # not even after the user said what it meant
+        # the user changes the property until it grounds: never a wrong block with colour unique
+        b.reset(["colour"], random_state=0)
+        cmd = next(c for c in b.all_commands() if c.text == "grab the cylindric block")
+        for seed in range(5):
+            n, ok = SimulatedUser(random.Random(seed), adaptive=False).run(b, cmd)
+            assert ok and n >= 2
+        assert b.log == [("grab", "block5")] * 5
+    # the other reading: the words it cannot sense dropped, a random block among all five
+    with BlocksWorld(["colour"], pipeline="two-step", on_multi="random", random_state=0,
+                     unknown_words="ignore") as b:
+        r = b.say("touch the cylindric block")
+        assert r.outcome.status == "ok" and r.outcome.elements[0].how == "choice"
+        assert r.outcome.elements[0].entities[0] in {f"block{k}" for k in range(1, 6)}
+    with pytest.raises(KnowbotError, match="unknown_words"):
+        BlocksWorld(["colour"], pipeline="two-step", unknown_words="drop")
 
 
 def test_simulated_user_insists_until_the_block_meant(w):

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import pytest
+
 from knowbot.experiments import REGISTRY
 from knowbot.experiments.profile import cdsr, figure_5_4
 
@@ -17,7 +19,13 @@ def test_figure_5_4_reduced(tmp_path: Path):
     for row in r.rows:
         assert row["ours (mean)"] >= 20 and row["two-step (mean)"] >= 20  # one description per command at least
     assert r.rows[0]["ours (mean)"] < r.rows[0]["two-step (mean)"]  # fewer when few descriptors are known
-    assert r.summary["commands not executed within 40 descriptions"] == {"descriptors": 0, "two-step": 0}
+    assert r.summary["commands not executed within 400 descriptions"] == {"descriptors": 0, "two-step": 0,
+                                                                           "two-step, ignore": 0}
+    for row in r.rows:  # the same commands: the baseline that drops the words it cannot sense is reported too
+        assert row["two-step, unknown words ignored (mean)"] >= 20
+        assert row["fewer than that"] == pytest.approx(1 - row["ours (mean)"] / row["two-step, unknown words ignored (mean)"])
+    # with everything known no word is unknown: both readings of the baseline are the same pipeline
+    assert r.rows[-1]["two-step (mean)"] == r.rows[-1]["two-step, unknown words ignored (mean)"]
     assert (tmp_path / "figure-5.4.png").stat().st_size > 1000
     assert (tmp_path / "figure-5.4-cumulative.png").is_file()
 
