@@ -33,6 +33,7 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
         answers: dict[str, dict[int, list[int]]] = {p: {k: [] for k in ks} for p in worlds}
         curves: dict[str, dict[int, list[float]]] = {p: {k: [0.0] * commands for k in ks} for p in worlds}
         failed = {p: 0 for p in worlds}
+        one: dict[str, dict[str, list[int]]] = {}  # 1 known: the runs of each descriptor, per pipeline
         prog = Progress("figure-5.4", total=len(ks) * runs, delay=0.5)
         for k in ks:
             for run in range(runs):
@@ -50,6 +51,8 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
                         failed[p] += not ok
                         curves[p][k][i] += total / runs
                     totals[p][k].append(total)
+                    if k == 1:
+                        one.setdefault(known[0], {q: [] for q in worlds})[p].append(total)
                     answers[p][k].append(user.answers)
                 prog.step(f"{k} descriptors known, run {run + 1}")
     finally:
@@ -75,6 +78,12 @@ def figure_5_4(data: Path, out: Path | None, *, runs: int = 100, commands: int =
         "reduction with all known": rows[-1]["fewer interactions"],
         "reduction with 1 known against the baseline that ignores the words it cannot sense":
             rows[0]["fewer than that"],
+        "1 known, by the descriptor (runs; ours / two-step / two-step ignoring; fewer than each)": {
+            d: f"{len(r['descriptors'])}; {statistics.fmean(r['descriptors']):.1f} / {statistics.fmean(r['two-step']):.1f} / "
+               f"{statistics.fmean(r['two-step, ignore']):.1f}; "
+               f"{1 - statistics.fmean(r['descriptors']) / statistics.fmean(r['two-step']):.0%} / "
+               f"{1 - statistics.fmean(r['descriptors']) / statistics.fmean(r['two-step, ignore']):.0%}"
+            for d, r in sorted(one.items())},
         "fewer utterances (descriptions and yes/no answers) with 1 known": rows[0]["fewer utterances"],
         "target (>= 50 % fewer interactions with few known) met at 1 known":
             "yes" if rows[0]["fewer interactions"] >= 0.5 else "no",

@@ -24,6 +24,9 @@ def test_figure_5_4_reduced(tmp_path: Path):
     for row in r.rows:  # the same commands: the baseline that drops the words it cannot sense is reported too
         assert row["two-step, unknown words ignored (mean)"] >= 20
         assert row["fewer than that"] == pytest.approx(1 - row["ours (mean)"] / row["two-step, unknown words ignored (mean)"])
+    by = r.summary["1 known, by the descriptor (runs; ours / two-step / two-step ignoring; fewer than each)"]
+    assert set(by) <= {"colour", "shape", "block_id", "height", "width", "location"}
+    assert sum(int(v.split(";")[0]) for v in by.values()) == 2  # every run with one descriptor known, once
     # with everything known no word is unknown: both readings of the baseline are the same pipeline
     assert r.rows[-1]["two-step (mean)"] == r.rows[-1]["two-step, unknown words ignored (mean)"]
     assert (tmp_path / "figure-5.4.png").stat().st_size > 1000
