@@ -5,7 +5,9 @@ not the new step are deleted, and one is added for every GIG that starts with it
 the last steps of the partial task against the first vertices of a GIG in its preorder (same label,
 same parent, same edge kind, and the GIG's grounded parameters equal to what the user gave). When at
 least τ of one or more candidates' GIGs matches, the largest such GIG is proposed (ties broken by a
-seeded random choice). A rejected proposal is not made again for the same steps.
+seeded random choice); a larger candidate below τ holds a smaller one back when it matched at least as
+many steps (the candidate that has followed the user longest is the better hypothesis; see
+``hold_back``). A rejected GIG is not proposed again while the same task is taught.
 
 GIGs are kept in a trie of their preorder sequences, so a step costs time in the number of live
 candidates (the depth of the trie), not in the size of the library.
@@ -28,6 +30,9 @@ from typing import Any, Callable, Mapping
 
 from knowbot.tasks.builder import TaskBuilder
 from knowbot.tasks.generalize import GIG, TaskLibrary
+
+
+HOLD_BACK = ("matched", "any", "none")
 
 
 def _minus_size(entry: Any) -> int:
@@ -79,12 +84,25 @@ class Autocompleter:
         library: the GIGs (re-indexed whenever the library changes).
         tau: τ, the share of a GIG that must match before it is proposed (0 < τ <= 1).
         random_state: seed (or ``random.Random``) for tie breaks and parameter suggestions.
+        hold_back: which larger candidate GIGs below τ keep a smaller one from being proposed:
+            ``"matched"`` (default) those of candidates that matched at least as many of the last steps
+            (the largest GIG wins, but a candidate that has just started cannot hold back one that
+            matched more); ``"any"`` every candidate (a new candidate after every step can hold back a
+            GIG whose match grows); ``"none"`` none (the largest GIG among those τ of which matches).
+        rejected: a rejected GIG is not proposed again for the rest of the task (``"task"``, default)
+            or only not from the same first step (``"steps"``).
     """
 
-    def __init__(self, library: TaskLibrary, *, tau: float = 0.3, random_state: int | random.Random | None = None
-                 ) -> None:
+    def __init__(self, library: TaskLibrary, *, tau: float = 0.3, random_state: int | random.Random | None = None,
+                 hold_back: str = "matched", rejected: str = "task") -> None:
         if not 0 < tau <= 1:
             raise ValueError(f"tau is in (0, 1], not {tau}")
+        if hold_back not in HOLD_BACK:
+            raise ValueError(f"hold_back is one of {', '.join(HOLD_BACK)}, not {hold_back!r}")
+        if rejected not in ("task", "steps"):
+            raise ValueError(f"rejected is 'task' or 'steps', not {rejected!r}")
+        self.hold_back = hold_back
+        self.rejected = rejected
         self.library = library
         self.tau = tau
         self.rng = random_state if isinstance(random_state, random.Random) else random.Random(random_state)
@@ -97,6 +115,7 @@ class Autocompleter:
         """Starts a new partial task: no candidates, nothing rejected."""
         self.props: list[_Candidate] = []
         self._rejected: set[tuple[int, str]] = set()
+        self._rejected_names: set[str] = set()
         self._seen = 0
 
     def _index(self) -> None:
@@ -158,34 +177,84 @@ class Autocompleter:
         self.props = kept
         return self._best(partial, admissible)
 
+    def _valid(self, c: _Candidate, e: Any, partial: TaskBuilder,
+               admissible: Callable[[Proposal], bool] | None) -> GIG | None:
+        """The GIG of entry ``e`` when candidate ``c`` may propose it: larger than the matched part, not
+        rejected, its grounded values those the user gave, the matched steps replaceable."""
+        k = len(c.vertices)
+        if e.size <= k or self._is_rejected(c, e.name):
+            return None
+        g = self.library.gig(e.name)
+        if not self._consistent(g, c.vertices, partial) or not partial.can_replace(c.vertices):
+            return None
+        if admissible is not None and not (k >= self.tau * g.size - 1e-9 and admissible(
+                Proposal(g, tuple(c.vertices), k / g.size, {}))):
+            return None
+        return g
+
+    def _is_rejected(self, c: _Candidate, name: str) -> bool:
+        if self.rejected == "task":
+            return name in self._rejected_names
+        return (c.vertices[0], name) in self._rejected
+
     def _best(self, partial: TaskBuilder, admissible: Callable[[Proposal], bool] | None = None
               ) -> Proposal | None:
-        """bestMatch: the largest GIG among the candidates, the one matched furthest among equally large
-        ones, ties broken at random; proposed when at least τ of it matches. A larger candidate below τ
-        holds back a smaller one above it."""
+        """bestMatch: the largest GIG among the candidates, ties broken at random; proposed when at least
+        τ of it matches. ``hold_back`` says which larger candidates below τ hold a smaller one back;
+        with ``"matched"`` the candidates are taken from the longest match down, and one can only propose
+        a GIG larger than all of the longer matches' GIGs."""
         best: list[tuple[_Candidate, GIG]] = []
-        top = (0, 0)  # (size, matched) of the best so far
-        for c in self.props:
-            k = len(c.vertices)
-            for e in c.node.gigs:  # largest first
-                if (e.size, k) < top:
-                    break
-                if e.size <= k or (c.vertices[0], e.name) in self._rejected:
+        if self.hold_back == "none":  # the largest GIG among those τ of which matches
+            top = 0
+            for c in self.props:
+                k = len(c.vertices)
+                for e in c.node.gigs:
+                    if e.size < top:
+                        break
+                    if k < self.tau * e.size - 1e-9:
+                        continue
+                    g = self._valid(c, e, partial, admissible)
+                    if g is None:
+                        continue
+                    if g.size > top:
+                        best, top = [], g.size
+                    best.append((c, g))
+        elif self.hold_back == "matched":
+            # candidates by decreasing matched length; one is held back by a larger GIG of a candidate that
+            # matched at least as many steps
+            top = 0
+            for c in sorted(self.props, key=lambda c: -len(c.vertices)):
+                k = len(c.vertices)
+                here: list[GIG] = []
+                for e in c.node.gigs:  # largest first
+                    if e.size <= top or (here and e.size < here[0].size):
+                        break
+                    g = self._valid(c, e, partial, admissible)
+                    if g is not None:
+                        here.append(g)
+                if not here:
                     continue
-                g = self.library.gig(e.name)
-                if not self._consistent(g, c.vertices, partial) or not partial.can_replace(c.vertices):
-                    continue
-                if admissible is not None and not (k >= self.tau * g.size - 1e-9 and admissible(
-                        Proposal(g, tuple(c.vertices), k / g.size, {}))):
-                    continue
-                if (g.size, k) > top:
-                    best, top = [], (g.size, k)
-                best.append((c, g))
+                top = here[0].size  # larger than every GIG of the candidates that matched more
+                if k >= self.tau * top - 1e-9:
+                    best = [(c, g) for g in here]
+        else:  # "any": every candidate's largest GIG competes, the furthest matched among equal sizes
+            topk = (0, 0)
+            for c in self.props:
+                k = len(c.vertices)
+                for e in c.node.gigs:  # largest first
+                    if (e.size, k) < topk:
+                        break
+                    g = self._valid(c, e, partial, admissible)
+                    if g is None:
+                        continue
+                    if (g.size, k) > topk:
+                        best, topk = [], (g.size, k)
+                    best.append((c, g))
+            if best and len(best[0][0].vertices) < self.tau * best[0][1].size - 1e-9:
+                return None
         if not best:
             return None
         c, g = best[0] if len(best) == 1 else self.rng.choice(best)
-        if len(c.vertices) < self.tau * g.size - 1e-9:
-            return None
         suggestion = g.suggest(self.rng)
         for j, vid in enumerate(c.vertices):  # already taught: the user's own values
             v = partial.vertices[vid]
@@ -205,8 +274,10 @@ class Autocompleter:
         return True
 
     def reject(self, proposal: Proposal) -> None:
-        """The user declined: the same GIG is not proposed again for the same steps."""
+        """The user declined: the same GIG is not proposed again for this task (or, with
+        ``rejected="steps"``, from the same first step)."""
         self._rejected.add((proposal.vertices[0], proposal.gig.name))
+        self._rejected_names.add(proposal.gig.name)
 
     def accept(self, proposal: Proposal, partial: TaskBuilder, bindings: Mapping[str, Any]) -> int:
         """Replaces the matched steps by one Reference to the GIG with ``bindings`` (its open parameters);

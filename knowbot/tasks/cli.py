@@ -81,6 +81,8 @@ def register(sub: Any, parser_class: type) -> None:
     g.add_argument("--support", type=int, default=2, help="σ: tasks a fragment must occur in (2)")
     g.add_argument("--min-length", type=int, default=2, help="L: fewest vertices of a mined fragment (2)")
     g.add_argument("--ground-threshold", type=float, default=0.8, help="share of one value to ground a parameter")
+    g.add_argument("--all-patterns", action="store_true",
+                   help="keep every frequent pattern, not only the closed ones (no larger GIG in the same tasks)")
     g.add_argument("-o", "--out", metavar="LIB.json", help="write the library")
     g.add_argument("--json", action="store_true")
     g.set_defaults(func=_generalize)
@@ -240,15 +242,16 @@ def _generalize(args: argparse.Namespace) -> int:
     cat, _lib, tasks = _load(args)
     t0 = time.perf_counter()
     lib = TaskLibrary(cat, support=args.support, min_length=args.min_length,
-                      ground_threshold=args.ground_threshold).fit(tasks)
+                      ground_threshold=args.ground_threshold, closed=not args.all_patterns).fit(tasks)
     dt = time.perf_counter() - t0
     if args.out:
         lib.save(args.out)
     gigs = lib.gigs_
-    doc = {"tasks": len(tasks), "gigs": len(gigs), "seconds": round(dt, 4),
+    doc = {"tasks": len(tasks), "gigs": len(gigs), "patterns": lib.pattern_count(), "seconds": round(dt, 4),
            "library": [{"name": g.name, "size": g.size, "support": g.support, "full": g.full,
                         "open": [p.key for p in g.open_params], "pattern": g.pattern} for g in gigs]}
-    lines = [f"{len(tasks)} tasks -> {len(gigs)} GIGs in {dt * 1000:.1f} ms"]
+    lines = [f"{len(tasks)} tasks -> {len(gigs)} GIGs ({lib.pattern_count()} before the closed filter) in "
+             f"{dt * 1000:.1f} ms"]
     lines += [f"{g.name:8s} {g.size:3d} vertices, in {g.support} task(s){' (full task)' if g.full else ''}, "
               f"open: {', '.join(p.key for p in g.open_params) or '-'}" for g in gigs]
     emit(doc, args.json, "\n".join(lines))

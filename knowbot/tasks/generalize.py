@@ -10,6 +10,9 @@ over the values seen. ``TaskLibrary`` keeps the taught tasks and their GIGs: eve
    its root and leaves to a single vertex (or the task's end), so no conditional or loop in it is
    incomplete and one Reference vertex can stand for it;
 3. patterns shorter than ``min_length`` vertices are dropped; every full task is (re)added as a pattern;
+   with ``closed`` (the default) a mined pattern is kept only when it is *closed*: no larger GIG of the
+   library contains it in the same tasks (it would be proposed in its place wherever it was seen, so the
+   smaller one only adds wrong proposals and memory; the thesis suggests filtering such subtrees);
 4. each pattern's GIG copies the fragment from the first task containing it (the vertices and edges of
    the uGIG); its occurrences of the same shape give each parameter's values: a parameter is grounded
    when one value makes at least ``ground_threshold`` of at least ``min_observations`` observations,
@@ -279,7 +282,9 @@ class TaskLibrary:
         min_length: L, the fewest vertices a mined fragment may have (full tasks are kept whatever their size).
         ground_threshold: a parameter is grounded when one value makes at least this share of its
             observations (0 < threshold <= 1) ...
-        min_observations: ... and there are at least this many observations (a single task grounds nothing).
+        min_observations: ... and there are at least this many observations (a single task grounds nothing;
+            two do, as in the thesis's Fig. 4.9).
+        closed: keep only closed mined patterns (see the module's docstring); full tasks are always kept.
         max_patterns: a bound on the mined patterns (a library whose mining exceeds it raises KnowbotError).
 
     Learned state (scikit-learn style): ``tasks_`` (the tasks as added, References expanded),
@@ -287,7 +292,8 @@ class TaskLibrary:
     """
 
     def __init__(self, catalogue: Catalogue | None = None, *, support: int = 2, min_length: int = 2,
-                 ground_threshold: float = 0.8, min_observations: int = 2, max_patterns: int = 200_000) -> None:
+                 ground_threshold: float = 0.8, min_observations: int = 2, closed: bool = True,
+                 max_patterns: int = 200_000) -> None:
         if support < 1:
             raise KnowbotError(f"the support σ is >= 1, not {support}")
         if min_length < 1:
@@ -299,6 +305,7 @@ class TaskLibrary:
         self.min_length = min_length
         self.ground_threshold = ground_threshold
         self.min_observations = min_observations
+        self.closed = closed
         self.max_patterns = max_patterns
         self._reset()
 
@@ -313,15 +320,52 @@ class TaskLibrary:
         self._counter = itertools.count(1)
         self._ptypes: dict[tuple[str, str], str] = {}
         self.version = 0
+        self._shown: tuple[int, list[_PatternState]] = (-1, [])
 
     # ---- access ----------------------------------------------------------------------------------
     def __len__(self) -> int:
-        return len(self._named)
+        return len(self._visible())
 
     @property
     def gigs_(self) -> list[GIG]:
-        """The GIGs in order of creation."""
-        return [self._materialize(st) for st in self._named]
+        """The GIGs in order of creation (with ``closed``, the closed ones)."""
+        return [self._materialize(st) for st in self._visible()]
+
+    def pattern_count(self) -> int:
+        """The GIGs before the closed filter: every executable frequent pattern and full task."""
+        return len(self._named)
+
+    def _visible(self) -> list[_PatternState]:
+        """The library's GIGs: all named patterns, or with ``closed`` those that no larger one contains in
+        the same tasks (computed once per version from the occurrences: P is inside Q when an occurrence
+        of P in one of their tasks is a subset of an occurrence of Q there)."""
+        return self._closed_states() if self.closed else self._named
+
+    def _closed_states(self) -> list[_PatternState]:
+        if self._shown[0] == self.version:
+            return self._shown[1]
+        groups: dict[frozenset, list[_PatternState]] = {}
+        for st in self._named:
+            groups.setdefault(frozenset(st.tasks), []).append(st)
+        hidden: set[int] = set()
+        for group in groups.values():
+            if len(group) < 2:
+                continue
+            t = min(group[0].tasks)
+            occ = {id(st): [frozenset(f.vertices) for fr in st.frags.values() for f in fr if f.task == t]
+                   for st in group}
+            for st in group:
+                if st.full:
+                    continue
+                n = len(st.tree)
+                mine = occ[id(st)]
+                for q in group:
+                    if len(q.tree) > n and any(a <= b for a in mine for b in occ[id(q)]):
+                        hidden.add(id(st))
+                        break
+        shown = [st for st in self._named if id(st) not in hidden]
+        self._shown = (self.version, shown)
+        return shown
 
     def gig(self, name: str) -> GIG:
         """The GIG called ``name``. \raises KnowbotError when there is none."""
@@ -333,7 +377,7 @@ class TaskLibrary:
     def index_entries(self) -> list[_PatternState]:
         """For the autocompleter: every GIG's name, preorder (``order``), ``size`` and revision ``rev``
         without building the GIGs (``gig(name)`` builds one)."""
-        return self._named
+        return self._visible()
 
     def task(self, name: str) -> InstructionGraph:
         for t in self.tasks_:
@@ -563,24 +607,16 @@ class TaskLibrary:
 
     # ---- summaries -------------------------------------------------------------------------------------
     def closed_count(self) -> int:
-        """How many GIGs no other GIG contains with the same tasks (the rest could go on a small robot)."""
-        by_tasks: dict[tuple[str, ...], list[GIG]] = {}
-        for g in self.gigs_:
-            by_tasks.setdefault(tuple(sorted(g.tasks)), []).append(g)
-        closed = 0
-        for group in by_tasks.values():
-            trees = [(g, TaskTree.from_code(g.pattern.split())) for g in group]
-            for g, t in trees:
-                if not any(h is not g and h.size > g.size and induced_occurrences(t, u) for h, u in trees):
-                    closed += 1
-        return closed
+        """How many GIGs are closed (no larger GIG contains them in the same tasks), whatever ``closed``."""
+        return len(self._closed_states())
 
     # ---- files -----------------------------------------------------------------------------------------
     def to_dict(self) -> dict[str, Any]:
         return {"format": "knowbot-task-library/1",
                 "robot": self.catalogue.robot if self.catalogue else "",
                 "settings": {"support": self.support, "min_length": self.min_length,
-                             "ground_threshold": self.ground_threshold, "min_observations": self.min_observations},
+                             "ground_threshold": self.ground_threshold, "min_observations": self.min_observations,
+                             "closed": self.closed},
                 "tasks": [t.to_dict() for t in self.tasks_],
                 "gigs": [g.to_dict() for g in self.gigs_]}
 
@@ -602,7 +638,7 @@ class TaskLibrary:
         if not isinstance(doc, dict) or not isinstance(doc.get("tasks", []), list):
             raise KnowbotError("a task library is an object with 'tasks' (and 'settings', 'gigs')", path=str(p))
         s = doc.get("settings", {}) or {}
-        bad = set(s) - {"support", "min_length", "ground_threshold", "min_observations"}
+        bad = set(s) - {"support", "min_length", "ground_threshold", "min_observations", "closed"}
         if bad:
             raise KnowbotError(f"unknown settings {sorted(bad)}", path=str(p), field="settings")
         lib = cls(catalogue, **s)

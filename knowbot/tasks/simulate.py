@@ -33,6 +33,7 @@ class TaughtTask:
         steps: the teacher's steps: vertices given plus proposals rejected.
         accepted, rejected: proposals.
         complete: one accepted proposal gave the whole task (it is a single Reference).
+        covered: the task's vertices that accepted proposals stand for (each accepted GIG's size).
         suggestions_right, suggestions: sampled suggestions for open parameters that were the teacher's
             value, and all of them.
     """
@@ -44,10 +45,23 @@ class TaughtTask:
     complete: bool
     suggestions_right: int
     suggestions: int
+    covered: int = 0
 
     @property
     def saved(self) -> int:
+        """Teaching steps saved: n minus the vertices given and the proposals rejected."""
         return self.vertices - self.steps
+
+    @property
+    def length(self) -> int:
+        """The taught task's vertices, each Reference counting one."""
+        return self.vertices - self.covered + self.accepted
+
+    @property
+    def length_saved(self) -> int:
+        """Task steps saved: n minus the taught task's vertices (a Reference counting one) minus the
+        proposals rejected (each cost the teacher a step). An accepted GIG of k vertices saves k - 1."""
+        return self.vertices - self.length - self.rejected
 
 
 def proposal_is_right(proposal: Proposal, task: _TaskInfo, start: int) -> dict | None:
@@ -88,7 +102,7 @@ def teach(task: InstructionGraph, library: TaskLibrary, completer: Autocompleter
     mapped: dict[int, int] = {}   # task vertex -> builder vertex (the Reference for covered ones)
     covered: dict[int, int] = {}  # task vertex -> the Reference that covers it
     roots: set[int] = set()       # task vertices that are the first of a covered fragment
-    steps = accepted = rejected = right = suggested = 0
+    steps = accepted = rejected = right = suggested = covered_n = 0
     complete = False
 
     def sync_edges() -> None:
@@ -138,6 +152,7 @@ def teach(task: InstructionGraph, library: TaskLibrary, completer: Autocompleter
             right += prop.suggestion.get(k) == val
         rid = completer.accept(prop, b, bindings)
         accepted += 1
+        covered_n += prop.gig.size
         complete = complete or (start == 0 and prop.gig.size == n)
         for u in tree.vertices[start:start + prop.gig.size]:
             covered[u] = rid
@@ -151,7 +166,7 @@ def teach(task: InstructionGraph, library: TaskLibrary, completer: Autocompleter
         raise KnowbotError(f"teaching {task.name!r} with autocompletion gave another task (an internal error)")
     if learn:
         library.add(task)
-    return TaughtTask(task.name, len(task), steps, accepted, rejected, complete, right, suggested)
+    return TaughtTask(task.name, len(task), steps, accepted, rejected, complete, right, suggested, covered_n)
 
 
 def teach_all(tasks: Sequence[InstructionGraph], library: TaskLibrary, completer: Autocompleter, *,

@@ -110,7 +110,9 @@ def test_tasks_commands(run_cli, tmp_path) -> None:
     assert rc == 0 and doc["status"] == "done" and doc["final"]["blocks"]["D"] is not None
     rc, out, _ = run_cli("tasks", "generalize", DATA / "s_r.json", "-o", tmp_path / "lib.json", "--json")
     doc = json.loads(out)
-    assert rc == 0 and doc["tasks"] == 30 and doc["gigs"] > 30
+    assert rc == 0 and doc["tasks"] == 30 and 15 <= doc["gigs"] < doc["patterns"]  # closed patterns only
+    rc, out, _ = run_cli("tasks", "generalize", DATA / "s_r.json", "--all-patterns", "--json")
+    assert rc == 0 and json.loads(out)["gigs"] == doc["patterns"] > 30
     rc, out, _ = run_cli("tasks", "render", tmp_path / "lib.json", "--gig", "GIG_1", "-o", tmp_path / "g.dot")
     assert rc == 0 and (tmp_path / "g.dot").read_text().startswith('digraph "GIG_1"')
     rc, out, _ = run_cli("tasks", "render", s_d, "--task", "swap_blocks", "-o", tmp_path / "s.dot")
@@ -137,7 +139,7 @@ def test_table_4_3_experiment_runs_with_a_few_orderings(tmp_path) -> None:
     assert rows["Compl. autocompleted (tasks)"]["S_d"] == "0.00 ± 0.00"  # no task is taught twice in S_d
     assert 5 <= float(rows["Compl. autocompleted (tasks)"]["S_r"].split(" ± ")[0]) <= 15
     assert rows["OPT bound (steps)"]["S_d"] == 91 and rows["OPT bound (steps)"]["S_r"] == 182
-    assert rows["Library size (GIGs)"]["S_r"] > rows["Library size (GIGs)"]["S_d"] > 15
+    assert rows["Library size (GIGs)"]["S_r"] >= rows["Library size (GIGs)"]["S_d"] > 15
     perfect = float(rows["Avg. steps saved, perfect proposer (%)"]["S_d"].split(" ± ")[0])
     assert perfect > avg_d
     assert (tmp_path / "table-4.3_by_position.png").exists()

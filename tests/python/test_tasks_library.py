@@ -73,15 +73,17 @@ def test_one_task_grounds_nothing_and_full_tasks_are_kept(cat) -> None:
 
 def test_minimum_length_and_support_filter_patterns(cat) -> None:
     tasks = [greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90)]
-    sizes = sorted(g.size for g in TaskLibrary(cat, min_length=2).fit(tasks).gigs_ if not g.full)
+    sizes = sorted(g.size for g in TaskLibrary(cat, min_length=2, closed=False).fit(tasks).gigs_ if not g.full)
     assert sizes == [2, 2, 2, 3, 3]  # every connected fragment of 2 or 3 of the 4 steps
-    assert sorted(g.size for g in TaskLibrary(cat, min_length=3).fit(tasks).gigs_ if not g.full) == [3, 3]
-    assert all(g.full for g in TaskLibrary(cat, support=3).fit(tasks).gigs_)
+    assert sorted(g.size for g in TaskLibrary(cat, min_length=3, closed=False).fit(tasks).gigs_ if not g.full) == [3, 3]
+    assert all(g.full for g in TaskLibrary(cat, support=3, closed=False).fit(tasks).gigs_)
+    # closed: in the same two tasks as the whole task, every fragment is inside it
+    assert all(g.full for g in TaskLibrary(cat).fit(tasks).gigs_)
 
 
 def test_fragments_with_incomplete_conditionals_are_not_generalised(cat) -> None:
     a, b = checked("a", 3, "D", "B"), checked("b", 4, "E", "A")
-    lib = TaskLibrary(cat).fit([a, b])
+    lib = TaskLibrary(cat, closed=False).fit([a, b])
     pats = set(by_pattern(lib))
     # the conditional with one branch is not executable; with both it is (up to the join or beyond)
     assert "Conditional:detect_landmark Do:drop" not in pats
@@ -154,7 +156,7 @@ def test_grounded_values_must_agree(cat) -> None:
 
 def test_rejected_proposals_are_not_repeated_and_ties_are_seeded(cat) -> None:
     tasks = [greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90), checked("c", 3, "D", "B"), checked("d", 4, "E", "A")]
-    lib = TaskLibrary(cat).fit(tasks)
+    lib = TaskLibrary(cat, closed=False).fit(tasks)
     ac = Autocompleter(lib, tau=0.5, random_state=0)
     b = TaskBuilder("new")
     _, p = teach_steps(ac, b, [("display_message", {"text": "Yo"}), ("set_arm_angle", {"arm": "left", "angle": 5})])
@@ -163,7 +165,7 @@ def test_rejected_proposals_are_not_repeated_and_ties_are_seeded(cat) -> None:
     assert p3 is None or p3.gig.name != p.gig.name
     picks = set()
     for seed in range(8):
-        lib2 = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90)])
+        lib2 = TaskLibrary(cat, closed=False).fit([greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90)])
         runs = []
         for _ in range(2):
             ac2 = Autocompleter(lib2, tau=0.3, random_state=seed)
