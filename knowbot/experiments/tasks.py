@@ -43,8 +43,8 @@ def run_set(tasks: list, orderings: int, seed: int, *, oracle: bool = False, pro
         lib = TaskLibrary(cat, support=SETTINGS["support"], min_length=SETTINGS["min_length"])
         ac = Autocompleter(lib, tau=SETTINGS["tau"], random_state=seed * 100_003 + k)
         out = teach_all(order, lib, ac, oracle=oracle)
-        saved = sum(o.saved for o in out)
-        per.append({"saved": 100.0 * saved / bound,
+        per.append({"saved": 100.0 * sum(o.length_saved for o in out) / bound,
+                    "teach_saved": 100.0 * sum(o.saved for o in out) / bound,
                     "partial": sum(1 for o in out if o.accepted and not o.complete),
                     "complete": sum(1 for o in out if o.complete),
                     "accepted": sum(o.accepted for o in out), "rejected": sum(o.rejected for o in out),
@@ -55,6 +55,7 @@ def run_set(tasks: list, orderings: int, seed: int, *, oracle: bool = False, pro
         if progress:
             progress.step(f"{label} ordering {k + 1}")
     saved = [p["saved"] for p in per]
+    teach = [p["teach_saved"] for p in per]
     sug = sum(p["suggested"] for p in per)
 
     def ms(key: str) -> tuple[float, float]:
@@ -62,11 +63,13 @@ def run_set(tasks: list, orderings: int, seed: int, *, oracle: bool = False, pro
         return statistics.mean(vals), statistics.pstdev(vals)
 
     return {"orderings": orderings, "bound": bound, "max": max(saved), "avg": statistics.mean(saved),
-            "std": statistics.pstdev(saved), "min": min(saved), "partial": ms("partial"),
+            "std": statistics.pstdev(saved), "min": min(saved),
+            "teach_max": max(teach), "teach_avg": statistics.mean(teach), "teach_std": statistics.pstdev(teach),
+            "partial": ms("partial"),
             "complete": ms("complete"), "accepted": ms("accepted"), "rejected": ms("rejected"),
             "suggestions_right": (100.0 * sum(p["suggested_right"] for p in per) / sug) if sug else None,
             "library": len(lib) if lib is not None else 0,
-            "closed": lib.closed_count() if lib is not None else 0,
+            "patterns": lib.pattern_count() if lib is not None else 0,
             "by_position": [v / orderings for v in by_position], "saved": saved}
 
 
@@ -95,13 +98,17 @@ def table_4_3(data: Path, out: Path | None, *, orderings: int = 1000, oracle_ord
          "S_r": round(r["max"], 2), "S_r thesis": tr["max"]},
         {"measure": "Avg. steps saved (%)", "S_d": _pm((d["avg"], d["std"])), "S_d thesis": "33.44 ± 14",
          "S_r": _pm((r["avg"], r["std"])), "S_r thesis": "81.92 ± 7.05"},
+        {"measure": "Max. teaching steps saved (%)", "S_d": round(d["teach_max"], 2), "S_d thesis": None,
+         "S_r": round(r["teach_max"], 2), "S_r thesis": None},
+        {"measure": "Avg. teaching steps saved (%)", "S_d": _pm((d["teach_avg"], d["teach_std"])), "S_d thesis": None,
+         "S_r": _pm((r["teach_avg"], r["teach_std"])), "S_r thesis": None},
         {"measure": "Part. autocompleted (tasks)", "S_d": _pm(d["partial"]), "S_d thesis": "4.72 ± 1.56",
          "S_r": _pm(r["partial"]), "S_r thesis": "4.70 ± 1.58"},
         {"measure": "Compl. autocompleted (tasks)", "S_d": _pm(d["complete"]), "S_d thesis": "0 ± 0",
          "S_r": _pm(r["complete"]), "S_r thesis": "15 ± 0"},
         {"measure": "Library size (GIGs)", "S_d": d["library"], "S_d thesis": td["library"],
          "S_r": r["library"], "S_r thesis": tr["library"]},
-        {"measure": "  of them closed patterns", "S_d": d["closed"], "S_d thesis": None, "S_r": r["closed"],
+        {"measure": "  before the closed filter", "S_d": d["patterns"], "S_d thesis": None, "S_r": r["patterns"],
          "S_r thesis": None},
         {"measure": "OPT bound (steps)", "S_d": d["bound"], "S_d thesis": td["opt"], "S_r": r["bound"],
          "S_r thesis": tr["opt"]},
@@ -119,6 +126,9 @@ def table_4_3(data: Path, out: Path | None, *, orderings: int = 1000, oracle_ord
         od, orr = orc["S_d"], orc["S_r"]
         rows.append({"measure": "Avg. steps saved, perfect proposer (%)", "S_d": _pm((od["avg"], od["std"])),
                      "S_d thesis": None, "S_r": _pm((orr["avg"], orr["std"])), "S_r thesis": None})
+        rows.append({"measure": "Avg. teaching steps saved, perfect proposer (%)",
+                     "S_d": _pm((od["teach_avg"], od["teach_std"])), "S_d thesis": None,
+                     "S_r": _pm((orr["teach_avg"], orr["teach_std"])), "S_r thesis": None})
     summary = {"orderings": orderings, "oracle orderings": n_oracle, "support σ": SETTINGS["support"],
                "minimum length L": SETTINGS["min_length"], "τ": SETTINGS["tau"],
                "S_d avg steps saved (%)": round(d["avg"], 2), "S_r avg steps saved (%)": round(r["avg"], 2),
@@ -130,12 +140,18 @@ def table_4_3(data: Path, out: Path | None, *, orderings: int = 1000, oracle_ord
         reference="thesis Table 4.3 and §4.2.3 (OPT_d <= 92, OPT_r <= 184, libraries of 21 and 45 GIGs)",
         notes=["S_d and S_r are ours (knowbot/tasks/data, written by tools/make_task_sets.py): the thesis's "
                "Baxter tasks are not published; 15 tasks, 140 vertices (9.33 on average) like the thesis's",
-               "steps = vertices the simulated teacher gives + proposals it rejects; saved = n - steps, as a share "
-               "of OPT = sum(n - ceil(τ n)); parameter answers are not counted as steps",
+               "steps saved = n - the taught task's vertices (an accepted GIG of k vertices becomes one Reference: "
+               "k - 1 saved) - the proposals rejected, as a share of OPT = sum(n - ceil(τ n)): the reading under "
+               "which the thesis's own figures agree (README, Table 4.3)",
+               "teaching steps saved (the other reading): n - the vertices the teacher gives - the proposals it "
+               "rejects; parameter answers are not counted as steps",
                "the teacher accepts a proposal exactly when the GIG, with its open parameters set, is the next "
                "fragment of the task (vertices, edges, exits, grounded values)",
-               "Autocomplete as Algorithm 2: bestMatch is the largest candidate GIG (furthest matched among "
-               "equally large ones, then a seeded random choice), proposed once τ of it matches",
+               "Autocomplete as Algorithm 2: bestMatch is the largest candidate GIG (a seeded random choice among "
+               "equally large ones), proposed once τ of it matches; only candidates that matched at least as "
+               "many steps hold it back; a rejected GIG is not proposed again in the task",
+               "library: executable frequent patterns of >= L vertices that are closed (no larger GIG in the same "
+               "tasks), and every full task",
                "perfect proposer: proposes only right GIGs (the largest right one): what the library could save "
                "on these tasks; the gap to it is the cost of wrong proposals and of larger GIGs holding back"])
     if out:

@@ -126,6 +126,26 @@ def test_library_save_and_load_keep_names(cat, tmp_path) -> None:
         lib.add(tasks[0])
 
 
+def test_closed_filter_drops_fragments_inside_a_larger_gig_of_the_same_tasks(cat) -> None:
+    c = TaskBuilder("c", "baxter")
+    c.step("display_message", {"text": "Hey"})
+    c.step("set_arm_angle", {"arm": "left", "angle": 10})
+    c.step("open_gripper", {"arm": "left"})
+    tasks = [greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90), c.finish()]
+    every = TaskLibrary(cat, closed=False).fit(tasks)
+    lib = TaskLibrary(cat).fit(tasks)
+    kept = {g.pattern for g in lib.gigs_}
+    # in a, b and c: kept; in a and b only: inside the whole greeting, so dropped
+    assert "Do:display_message Do:set_arm_angle" in kept
+    assert "Do:set_arm_angle Do:set_arm_angle" not in kept and "Do:set_arm_angle Do:wave" not in kept
+    assert sum(g.full for g in lib.gigs_) == 2 and len(lib) == 3 == lib.closed_count()
+    assert lib.pattern_count() == len(every) > len(lib)
+    inc = TaskLibrary(cat)
+    for t in tasks:
+        inc.add(t)
+    assert {g.pattern for g in inc.gigs_} == kept
+
+
 # ---- Autocomplete -----------------------------------------------------------------------------------------
 def teach_steps(ac: Autocompleter, b: TaskBuilder, steps: list) -> list:
     props = []
@@ -177,6 +197,42 @@ def test_rejected_proposals_are_not_repeated_and_ties_are_seeded(cat) -> None:
     assert None not in picks
 
 
+def test_a_candidate_that_just_started_does_not_hold_back_a_longer_match(cat) -> None:
+    arms = TaskBuilder("arms", "baxter")
+    for k in range(9):
+        arms.step("set_arm_angle", {"arm": "left" if k % 2 else "right", "angle": 10 * k})
+    lib = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90), arms.finish()])
+    picks = {}
+    for hold_back in ("matched", "any"):
+        ac = Autocompleter(lib, tau=0.3, random_state=0, hold_back=hold_back)
+        b = TaskBuilder("new")
+        picks[hold_back] = teach_steps(ac, b, [("display_message", {"text": "Yo"}),
+                                               ("set_arm_angle", {"arm": "left", "angle": 50})])
+    # after two steps the greeting (4 vertices) is half matched; the 9 arm movements, matched from the
+    # second step only, hold it back only when every candidate competes
+    assert picks["matched"][1] is not None and picks["matched"][1].gig.size == 4
+    assert picks["any"][1] is None
+    with pytest.raises(ValueError, match="hold_back"):
+        Autocompleter(lib, hold_back="largest")
+
+
+def test_a_rejected_gig_is_not_proposed_again_in_the_task(cat) -> None:
+    t = TaskBuilder("t", "baxter")
+    t.step("wave", {"arm": "right", "times": 2})
+    t.step("set_arm_angle", {"arm": "right", "angle": 0})
+    lib = TaskLibrary(cat).fit([t.finish()])
+    again = {}
+    for mode in ("task", "steps"):
+        ac = Autocompleter(lib, tau=0.3, random_state=0, rejected=mode)
+        b = TaskBuilder("new")
+        (p,) = teach_steps(ac, b, [("wave", {"arm": "left", "times": 1})])
+        assert p is not None and p.matched == 1
+        ac.reject(p)
+        _, p2 = teach_steps(ac, b, [("open_gripper", {"arm": "left"}), ("wave", {"arm": "left", "times": 3})])
+        again[mode] = p2
+    assert again["task"] is None and again["steps"] is not None  # from another first step
+
+
 def test_accepting_replaces_the_matched_steps_by_one_reference(cat) -> None:
     lib = TaskLibrary(cat).fit([greet("a", "Hello", 30, 90), greet("b", "Hi", 45, 90, times=3)])
     ac = Autocompleter(lib, tau=0.5, random_state=0)
@@ -209,6 +265,7 @@ def test_second_instances_are_completely_autocompleted(cat) -> None:
         assert second.complete and second.rejected == 0
         n = second.vertices
         assert second.steps == -(-3 * n // 10)  # taught until τ = 30 % of it matched: ceil(0.3 n) steps
+        assert second.length == 1 and second.length_saved == n - 1  # the task is one Reference
 
 
 def test_teaching_with_autocompletion_gives_back_the_tasks(cat) -> None:
