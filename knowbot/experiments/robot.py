@@ -33,7 +33,39 @@ def _holds(rel: str, t: tuple, r: tuple, *, vicinity: float, next_to: float, fra
 
 @register("table-3.6", "Table 3.6: commands grounded as the users meant (10 simulated users x 10 commands)")
 def table_3_6(data: Path, out: Path | None, *, users: int = 10, commands: int = 10, objects: int = 23,
-              seed: int = 0) -> ExperimentResult:
+              seed: int = 0, repeats: int = 10) -> ExperimentResult:
+    """``repeats`` repetitions of the thesis's experiment (a new draw of the 23 tagged objects and of the
+    10 users each); the table shows the first, the summary all of them."""
+    import statistics
+
+    prog = Progress("table-3.6", total=repeats, delay=0.5)
+    shares, reasons, first = [], Counter(), None
+    for k in range(repeats):
+        rows, why = _table_3_6_once(users, commands, objects, seed + k)
+        shares.append(sum(r["correct"] for r in rows) / max(1, sum(r["correct"] + r["wrong"] for r in rows)))
+        reasons.update(why)
+        first = rows if first is None else first
+        prog.step(f"repetition {k + 1}")
+    rows = first + [{"user": "thesis", "correct": 81, "wrong": 19}]
+    mean = statistics.mean(shares)
+    sd = statistics.stdev(shares) if len(shares) > 1 else 0.0
+    return ExperimentResult(
+        "table-3.6", "Table 3.6: commands grounded as the users meant",
+        ["user", "vicinity (m)", "frame", "correct", "wrong"], rows,
+        summary={"grounded as meant": mean, "sd over repetitions": sd, "first repetition": shares[0],
+                 "repetitions": repeats, "commands": repeats * users * commands, "thesis": 0.81,
+                 "reasons for the misses": dict(reasons.most_common())},
+        reference="thesis Table 3.6: 10 users x 10 commands, about 80 % correct",
+        notes=["simulated users: each picks a target among 23 tagged office objects, a relation and a reference "
+               "object that, with their own vicinity (1.5-3.5 m) and frame of reference (3 of 10 deictic), singles "
+               "the target out among its kind; as with the thesis's interface the reference object is chosen, "
+               "so the command names it by its label (\"go to the plug behind desk3\"); the robot grounds the "
+               "command with its own thresholds (near 2.5 m, next to 1 m)",
+               f"the table is the first of {repeats} repetitions (seeds {seed}..{seed + repeats - 1}); "
+               "'grounded as meant' is the mean over all of them"])
+
+
+def _table_3_6_once(users: int, commands: int, objects: int, seed: int) -> tuple[list[dict], Counter]:
     from knowbot.kb import KnowledgeBase
     from knowbot.sim import world_path
     from knowbot.sim.users import OWN_WORDS
@@ -45,7 +77,6 @@ def table_3_6(data: Path, out: Path | None, *, users: int = 10, commands: int = 
     pool = [o for o in world.objects if o.concept != "Chair"]
     tagged = rng.sample(pool, min(objects, len(pool)))
     rows, reasons = [], Counter()
-    prog = Progress("table-3.6", total=users, delay=0.5)
     with KnowledgeBase() as kb:
         for o in tagged:
             kb.add_instance(o.label, o.concept, x=o.x, y=o.y, theta=o.theta)
@@ -77,8 +108,9 @@ def table_3_6(data: Path, out: Path | None, *, users: int = 10, commands: int = 
                         continue
                 r = rng.choice(refs)
                 words = OWN_WORDS.get(t.concept, [t.concept.lower()])
-                rwords = OWN_WORDS.get(r.concept, [r.concept.lower()])
-                text = f"go to the {rng.choice(words)} {RELATIONS[rel]} the {rng.choice(rwords)}"
+                # as with the thesis's interface, the user chooses the reference object itself (not a
+                # description of it): the command names it by its label
+                text = f"go to the {rng.choice(words)} {RELATIONS[rel]} {r.label}"
                 g = kb.ground(text, robot=viewer)
                 given += 1
                 if g.status == "OK" and g.entities == [t.label]:
@@ -86,7 +118,7 @@ def table_3_6(data: Path, out: Path | None, *, users: int = 10, commands: int = 
                     continue
                 wrong += 1
                 if g.status == "MULTI":
-                    reasons["ambiguous: the robot found several (its reference matched several objects)"] += 1
+                    reasons["ambiguous: for the robot several objects of the kind fit the relation"] += 1
                 elif rel in OFFSET and frame == "deictic":
                     reasons["the user took another frame of reference (deictic)"] += 1
                 elif rel in ("near", "next_to"):
@@ -95,19 +127,7 @@ def table_3_6(data: Path, out: Path | None, *, users: int = 10, commands: int = 
                     reasons["other (cone borders, the robot's cells)"] += 1
             rows.append({"user": f"{u + 1}", "vicinity (m)": round(vicinity, 2), "frame": frame,
                          "correct": correct, "wrong": wrong})
-            prog.step(f"user {u + 1}")
-    total = sum(r["correct"] for r in rows)
-    n = sum(r["correct"] + r["wrong"] for r in rows)
-    rows.append({"user": "thesis", "correct": 81, "wrong": 19})
-    return ExperimentResult(
-        "table-3.6", "Table 3.6: commands grounded as the users meant",
-        ["user", "vicinity (m)", "frame", "correct", "wrong"], rows,
-        summary={"grounded as meant": total / n if n else 0.0, "thesis": 0.81, "commands": n,
-                 "reasons for the misses": dict(reasons)},
-        reference="thesis Table 3.6: 10 users x 10 commands, about 80 % correct",
-        notes=["simulated users: each picks a target among 23 tagged office objects, a relation and a reference "
-               "that, with their own vicinity (1.5-3.5 m) and frame of reference (3 of 10 deictic), singles the "
-               "target out; the robot grounds the command with its own thresholds (near 2.5 m, next to 1 m)"])
+    return rows, reasons
 
 
 @register("table-3.7", "Table 3.7: error of the positions learned on tours (16 users, experts and non-experts)")
