@@ -69,6 +69,9 @@ void applyParams(BuildParams& p, const py::dict& d) {
       {"areas.speck_area", [&](const py::handle& v) { p.areas.speck_area = v.cast<double>(); }},
       {"areas.door_thickness", [&](const py::handle& v) { p.areas.door_thickness = v.cast<double>(); }},
       {"areas.door_extension", [&](const py::handle& v) { p.areas.door_extension = v.cast<double>(); }},
+      {"areas.max_opening", [&](const py::handle& v) { p.areas.max_opening = v.cast<double>(); }},
+      {"areas.opening_band", [&](const py::handle& v) { p.areas.opening_band = v.cast<double>(); }},
+      {"areas.min_wall_piece", [&](const py::handle& v) { p.areas.min_wall_piece = v.cast<double>(); }},
       {"graph.entrance_offset", [&](const py::handle& v) { p.graph.entrance_offset = v.cast<double>(); }},
       {"graph.door_search", [&](const py::handle& v) { p.graph.door_search = v.cast<double>(); }},
       {"graph.min_passage_pixels", [&](const py::handle& v) { p.graph.min_passage_pixels = v.cast<int>(); }},
@@ -179,6 +182,7 @@ py::dict resultDict(const SemanticMapResult& r) {
   areas["labels"] = toArray(r.areas.labels, H, W);
   areas["distance"] = toArray(r.areas.distance, H, W);
   areas["barrier"] = toArray(r.areas.barrier, H, W);
+  if (!r.areas.opening.empty()) areas["opening"] = toArray(r.areas.opening, H, W);
   areas["unassigned_free"] = r.areas.unassigned_free;
   py::list al;
   for (const auto& a : r.areas.areas) {

@@ -97,13 +97,102 @@ std::vector<int> persistentPeaks(int W, int H, const std::vector<int>& q, const 
 
 }  // namespace
 
+std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& walls, const AreaParams& p) {
+  const int W = grid.frame.width, H = grid.frame.height;
+  cv::Mat mask(H, W, CV_8UC1, cv::Scalar(0));
+  if (p.max_opening > 0) {
+    const double c = std::cos(walls.theta), s = std::sin(walls.theta);
+    const int band = static_cast<int>(std::lround(p.opening_band));
+    auto state = [&](double col, double row) -> int {  // -1 outside, else CellState
+      const int ci = static_cast<int>(std::floor(col)), ri = static_cast<int>(std::floor(row));
+      return grid.inside(ci, ri) ? static_cast<int>(grid.at(ci, ri)) : -1;
+    };
+    for (const WallLine& L : walls.lines) {
+      // Points of the line: axis 0 is u = offset (runs along v), axis 1 is v = offset (runs along u).
+      const double t0 = L.axis == 0 ? walls.v_min : walls.u_min, t1 = L.axis == 0 ? walls.v_max : walls.u_max;
+      auto point = [&](double t, double off, double& col, double& row) {  // off: across the line
+        const double u = L.axis == 0 ? L.offset + off : t, v = L.axis == 0 ? t : L.offset + off;
+        col = u * c - v * s;
+        row = u * s + v * c;
+      };
+      const int n = static_cast<int>(std::ceil(t1 - t0)) + 1;
+      // Per step along the line: 'O' a wall piece within the band, 'F' free on the line, 'X' else.
+      std::vector<char> seq(n, 'X');
+      std::vector<double> wall_off(n, 0.0);  // the wall pixel nearest the line, across it
+      for (int k = 0; k < n; ++k) {
+        const double t = t0 + k + 0.5;
+        double col, row;
+        point(t, 0.0, col, row);
+        const int on = state(col, row);
+        bool occ = false;
+        for (int d = 0; d <= band && !occ; ++d)
+          for (int sg : {1, -1}) {
+            double cc, rr;
+            point(t, sg * d, cc, rr);
+            if (state(cc, rr) == static_cast<int>(CellState::Occupied)) {
+              occ = true;
+              wall_off[k] = sg * d;
+              break;
+            }
+          }
+        seq[k] = occ ? 'O' : on == static_cast<int>(CellState::Free) ? 'F' : 'X';
+      }
+      // A run of wall pixels supports an opening when it is a wall piece along the line (at least
+      // min_wall_piece long) or a wall that ends on the line (occupied on one side of it only): a wall the
+      // line merely crosses (a perpendicular or slanted one, going on both sides) does not.
+      std::vector<uint8_t> support(n, 0);
+      for (int a = 0; a < n;) {
+        if (seq[a] != 'O') { ++a; continue; }
+        int b = a;
+        while (b < n && seq[b] == 'O') ++b;
+        bool ok = b - a >= p.min_wall_piece;
+        if (!ok) {
+          bool side[2] = {false, false};
+          for (int k = a; k < b; ++k)
+            for (int sd = 0; sd < 2; ++sd)
+              for (int d = band + 1; d <= band + 3; ++d) {
+                double cc, rr;
+                point(t0 + k + 0.5, (sd ? -1 : 1) * d, cc, rr);
+                side[sd] = side[sd] || state(cc, rr) == static_cast<int>(CellState::Occupied);
+              }
+          ok = side[0] != side[1];
+        }
+        for (int k = a; k < b; ++k) support[k] = ok;
+        a = b;
+      }
+      for (int k = 0; k < n;) {
+        if (seq[k] != 'F') { ++k; continue; }
+        int e = k;
+        while (e < n && seq[e] == 'F') ++e;
+        if (k > 0 && e < n && support[k - 1] && support[e] && e - k <= p.max_opening) {
+          double c0, r0, c1, r1, ca, ra, cb, rb;
+          point(t0 + k - 0.5, 0.0, c0, r0);
+          point(t0 + e + 0.5, 0.0, c1, r1);
+          point(t0 + k - 0.5, wall_off[k - 1], ca, ra);
+          point(t0 + e + 0.5, wall_off[e], cb, rb);
+          auto P = [](double x, double y) { return cv::Point(static_cast<int>(std::floor(x)), static_cast<int>(std::floor(y))); };
+          cv::line(mask, P(c0, r0), P(c1, r1), cv::Scalar(1), 1, cv::LINE_8);
+          cv::line(mask, P(ca, ra), P(c0, r0), cv::Scalar(1), 1, cv::LINE_8);  // joined to the wall pieces
+          cv::line(mask, P(cb, rb), P(c1, r1), cv::Scalar(1), 1, cv::LINE_8);
+        }
+        k = e;
+      }
+    }
+  }
+  std::vector<uint8_t> out(static_cast<size_t>(W) * H, 0);
+  for (size_t i = 0; i < out.size(); ++i) out[i] = mask.data[i] && grid.data[i] == static_cast<uint8_t>(CellState::Free);
+  return out;
+}
+
 AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& tags, const std::vector<DoorSpec>& doors,
-                        bool automatic, const AreaParams& p) {
+                        bool automatic, const AreaParams& p, const WallResult* walls) {
   if (!(p.door_ratio > 0 && p.door_ratio <= 1)) throw GridMapError("areas: door_ratio must be in (0, 1]");
   if (!(p.min_persistence >= 0)) throw GridMapError("areas: min_persistence must be >= 0");
   if (!(p.min_area >= 0) || !(p.speck_area >= 0) || !(p.min_width >= 0))
     throw GridMapError("areas: min_area, min_width and speck_area must be >= 0");
   if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
+  if (!(p.max_opening >= 0) || !(p.opening_band >= 0) || !(p.min_wall_piece >= 0))
+    throw GridMapError("areas: max_opening, opening_band and min_wall_piece must be >= 0");
   const int W = grid.frame.width, H = grid.frame.height;
   const size_t N = static_cast<size_t>(W) * H;
   AreaResult res;
@@ -191,7 +280,54 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
       if (!placed) continue;  // on another tag's marker: that tag names the area
       tag_of_label.push_back(static_cast<int>(k));
     }
-    flood.run(seeds, qmax);
+    const bool compartments = walls != nullptr && p.max_opening > 0;
+    if (compartments) res.opening = wallOpenings(grid, *walls, p);
+    if (!compartments) {
+      flood.run(seeds, qmax);
+    } else {
+      // Each tag floods its own compartment: the wall openings are closed.
+      std::vector<uint8_t> closed(N);
+      for (size_t i = 0; i < N; ++i) closed[i] = allow[i] && !res.opening[i];
+      for (int s : seeds)
+        if (res.opening[s]) closed[s] = 1;  // a marker on an opening still floods
+      Flood f1{W, H, q, closed, res.labels};
+      f1.run(seeds, qmax);
+      // What no tag reached, one 4-connected piece at a time (openings open between untagged pieces), joins
+      // the tagged area it touches along the most pixels; pieces touching none get automatic markers below.
+      std::vector<int32_t> piece(N, 0);
+      std::vector<int> stack;
+      int npieces = 0;
+      for (size_t i0 = 0; i0 < N; ++i0) {
+        if (!allow[i0] || res.labels[i0] != 0 || piece[i0] != 0) continue;
+        const int id = ++npieces;
+        std::vector<int> members;
+        std::map<int, long long> touch;
+        stack.assign(1, static_cast<int>(i0));
+        piece[i0] = id;
+        while (!stack.empty()) {
+          const int x = stack.back();
+          stack.pop_back();
+          members.push_back(x);
+          const int cx = x % W, rx = x / W;
+          const int nb[4] = {cx > 0 ? x - 1 : -1, cx + 1 < W ? x + 1 : -1, rx > 0 ? x - W : -1, rx + 1 < H ? x + W : -1};
+          for (int nn : nb) {
+            if (nn < 0 || !allow[nn]) continue;
+            if (res.labels[nn] != 0) {
+              touch[res.labels[nn]]++;
+            } else if (piece[nn] == 0) {
+              piece[nn] = id;
+              stack.push_back(nn);
+            }
+          }
+        }
+        int best = 0;
+        long long best_n = 0;
+        for (const auto& kv : touch)
+          if (kv.second > best_n) { best = kv.first; best_n = kv.second; }
+        if (best)
+          for (int x : members) res.labels[x] = best;
+      }
+    }
   }
   // Automatic markers on whatever the tags did not reach (everything in automatic mode).
   {

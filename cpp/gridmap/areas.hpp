@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "gridmap/types.hpp"
+#include "gridmap/walls.hpp"
 
 namespace knowbot {
 namespace gridmap {
@@ -30,6 +31,11 @@ struct AreaParams {
   double speck_area = 16.0;      ///< obstacle blobs smaller than this do not shape the distance transform (px^2), >= 0
   double door_thickness = 2.0;   ///< thickness of the barrier drawn across a door (px), >= 1
   double door_extension = 3.0;   ///< the barrier extends this much beyond each side of the opening (px), >= 0
+  double max_opening = 0.0;      ///< with room tags: gaps of at most this length between wall pieces on a wall
+                                 ///< line close the rooms the tags flood (px); 0: none, >= 0
+  double opening_band = 1.0;     ///< a wall pixel is on a line when within this distance of it (px), >= 0
+  double min_wall_piece = 8.0;   ///< a wall piece along a line is at least this long (px); shorter runs of wall
+                                 ///< pixels support an opening only where a wall ends on the line, >= 0
 };
 
 /** \brief One area. */
@@ -46,13 +52,26 @@ struct AreaResult {
   std::vector<int32_t> labels;  ///< per pixel: area id, 0 = not free (or an isolated free speck or sliver)
   std::vector<float> distance;  ///< per pixel: distance transform of free space (px)
   std::vector<uint8_t> barrier; ///< per pixel: 1 where a door barrier was drawn
+  std::vector<uint8_t> opening; ///< per pixel: 1 on a gap between wall pieces of a wall line (see wallOpenings)
   std::vector<AreaInfo> areas;
   long long unassigned_free = 0;  ///< free pixels left out (isolated specks and slivers)
 };
 
-/** \brief Segments free space. \throws GridMapError on invalid parameters or a tag outside free space. */
+/** \brief The openings of the walls: along every wall line, each run of free pixels between two wall pieces on
+ *  the line (pieces of wall along it, at least min_wall_piece long, or walls that end on it; not walls it
+ *  merely crosses), at most max_opening long and with no unknown pixel,
+ *  drawn as an 8-connected segment (so it cuts every 4-connected path) joined to the wall pieces at its ends.
+ *  A door, the mouth of a cubicle or of a room open onto a corridor: a gap in the line of a wall.
+ *  Returns a mask (1 = opening) of the grid's size; empty lines or max_opening 0 give no opening. */
+std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& walls, const AreaParams& params);
+
+/** \brief Segments free space. With room tags and walls (and max_opening > 0), each tag floods only its own
+ *  compartment (wall openings closed), and what no tag reached joins, one connected piece at a time
+ *  (openings between untagged compartments open), the tagged area it touches along the most pixels.
+ *  \throws GridMapError on invalid parameters or a tag outside free space. */
 AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& tags,
-                        const std::vector<DoorSpec>& doors, bool automatic, const AreaParams& params);
+                        const std::vector<DoorSpec>& doors, bool automatic, const AreaParams& params,
+                        const WallResult* walls = nullptr);
 
 }  // namespace gridmap
 }  // namespace knowbot

@@ -42,7 +42,7 @@ SemanticMapResult GridMapBuilder::build(const BuildInput& in, const std::functio
   stage("cells");
   r.objects = placeObjects(frame, r.cells, in.objects, params_.objects);
   stage("objects");
-  r.areas = segmentAreas(r.grid, in.tags, in.doors, in.automatic, params_.areas);
+  r.areas = segmentAreas(r.grid, in.tags, in.doors, in.automatic, params_.areas, &r.walls);
   stage("areas");
   // Cell -> area by majority of its free pixels.
   {

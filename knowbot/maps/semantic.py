@@ -36,6 +36,12 @@ class MapParams:
     min_persistence: ... and the lower maximum rises at least this far above the saddle.
     min_area: segments smaller than this (m^2) join their neighbour (isolated ones are left out).
     min_width: so do segments too narrow to hold a free disk of this diameter (m).
+    max_opening: with room tags, a gap of at most this length (m) between two wall pieces on a wall line (a
+        door, the mouth of a cubicle or of a room open onto a corridor) closes the compartment a tag floods;
+        0 turns it off.
+    opening_band: a wall pixel is on a wall line when within this distance of it (m).
+    min_wall_piece: a piece of wall along a line is at least this long (m); shorter runs of wall pixels
+        support an opening only where a wall ends on the line (not where the line crosses a wall).
     """
     scales: tuple[int, ...] = (1, 2, 4)
     theta_step_deg: float = 0.5
@@ -50,6 +56,9 @@ class MapParams:
     min_width: float = 0.3
     speck_area: float = 0.04
     door_extension: float = 0.15
+    max_opening: float = 3.0
+    opening_band: float = 0.05
+    min_wall_piece: float = 0.4
     entrance_offset: float = 0.6
     unknown_tolerance: int = 3
 
@@ -70,6 +79,9 @@ class MapParams:
             "areas.min_width": self.min_width / r,
             "areas.speck_area": self.speck_area / (r * r),
             "areas.door_extension": self.door_extension / r,
+            "areas.max_opening": self.max_opening / r,
+            "areas.opening_band": self.opening_band / r,
+            "areas.min_wall_piece": self.min_wall_piece / r,
             "graph.entrance_offset": max(1.0, self.entrance_offset / r),
             "graph.door_search": max(2.0, self.entrance_offset / r),
         }
