@@ -179,8 +179,66 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
       }
     }
   }
-  std::vector<uint8_t> out(static_cast<size_t>(W) * H, 0);
-  for (size_t i = 0; i < out.size(); ++i) out[i] = mask.data[i] && grid.data[i] == static_cast<uint8_t>(CellState::Free);
+  const size_t N = static_cast<size_t>(W) * H;
+  const uint8_t kFree = static_cast<uint8_t>(CellState::Free), kOcc = static_cast<uint8_t>(CellState::Occupied);
+  cv::Mat open(H, W, CV_8UC1, cv::Scalar(0)), rest(H, W, CV_8UC1, cv::Scalar(0));
+  for (size_t i = 0; i < N; ++i) {
+    open.data[i] = mask.data[i] && grid.data[i] == kFree;
+    rest.data[i] = !mask.data[i] && grid.data[i] == kFree;
+  }
+  std::vector<uint8_t> out(N, 0);
+  if (cv::countNonZero(open) == 0) return out;
+  // Keep only the openings of rooms. The compartments (free space with every opening closed) whose
+  // border is mostly wall are rooms; an opening with no room on either side (a line that crosses a corridor
+  // between aligned walls) opens, joining its sides; repeat until every opening left closes a room.
+  cv::Mat comp, ocomp;
+  const int nc = cv::connectedComponents(rest, comp, 4, CV_32S);
+  const int no = cv::connectedComponents(open, ocomp, 8, CV_32S);
+  const int* C = comp.ptr<int>(0);
+  const int* K = ocomp.ptr<int>(0);
+  std::vector<long long> wall(nc, 0);
+  std::vector<std::map<int, long long>> edges(no);  // opening -> compartment -> 4-neighbour contacts
+  for (int r = 0; r < H; ++r)
+    for (int c = 0; c < W; ++c) {
+      const size_t i = static_cast<size_t>(r) * W + c;
+      if (!C[i]) continue;
+      const int nb[4] = {c > 0 ? static_cast<int>(i) - 1 : -1, c + 1 < W ? static_cast<int>(i) + 1 : -1,
+                         r > 0 ? static_cast<int>(i) - W : -1, r + 1 < H ? static_cast<int>(i) + W : -1};
+      for (int n : nb) {
+        if (n < 0) continue;
+        if (grid.data[n] == kOcc) ++wall[C[i]];
+        else if (K[n]) edges[K[n]][C[i]]++;
+      }
+    }
+  std::vector<int> parent(nc);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<uint8_t> kept(no, 1);
+  kept[0] = 0;
+  for (int iter = 0; iter < 20; ++iter) {
+    std::vector<long long> w(nc, 0), o(nc, 0);
+    for (int k = 1; k < nc; ++k) w[findRoot(parent, k)] += wall[k];
+    for (int k = 1; k < no; ++k)
+      if (kept[k])
+        for (const auto& kv : edges[k]) o[findRoot(parent, kv.first)] += kv.second;
+    auto room = [&](int rt) { return static_cast<double>(w[rt]) >= p.room_wall_fraction * static_cast<double>(w[rt] + o[rt]); };
+    bool changed = false;
+    for (int k = 1; k < no; ++k) {
+      if (!kept[k]) continue;
+      std::vector<int> roots;
+      bool any_room = false;
+      for (const auto& kv : edges[k]) {
+        const int rt = findRoot(parent, kv.first);
+        if (std::find(roots.begin(), roots.end(), rt) == roots.end()) roots.push_back(rt);
+        any_room = any_room || room(rt);
+      }
+      if (roots.size() >= 2 && any_room) continue;
+      kept[k] = 0;
+      changed = true;
+      for (size_t j = 1; j < roots.size(); ++j) parent[findRoot(parent, roots[j])] = findRoot(parent, roots[0]);
+    }
+    if (!changed) break;
+  }
+  for (size_t i = 0; i < N; ++i) out[i] = K[i] && kept[K[i]];
   return out;
 }
 
@@ -191,6 +249,7 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   if (!(p.min_area >= 0) || !(p.speck_area >= 0) || !(p.min_width >= 0))
     throw GridMapError("areas: min_area, min_width and speck_area must be >= 0");
   if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
+  if (!(p.room_wall_fraction >= 0 && p.room_wall_fraction <= 1)) throw GridMapError("areas: room_wall_fraction must be in [0, 1]");
   if (!(p.max_opening >= 0) || !(p.opening_band >= 0) || !(p.min_wall_piece >= 0))
     throw GridMapError("areas: max_opening, opening_band and min_wall_piece must be >= 0");
   const int W = grid.frame.width, H = grid.frame.height;

@@ -36,6 +36,9 @@ struct AreaParams {
   double opening_band = 1.0;     ///< a wall pixel is on a line when within this distance of it (px), >= 0
   double min_wall_piece = 8.0;   ///< a wall piece along a line is at least this long (px); shorter runs of wall
                                  ///< pixels support an opening only where a wall ends on the line, >= 0
+  double room_wall_fraction = 0.65; ///< a compartment is a room when at least this fraction of its border is
+                                    ///< wall (the rest: openings); an opening with no room on either side
+                                    ///< opens, [0, 1]
 };
 
 /** \brief One area. */
@@ -60,7 +63,10 @@ struct AreaResult {
 /** \brief The openings of the walls: along every wall line, each run of free pixels between two wall pieces on
  *  the line (pieces of wall along it, at least min_wall_piece long, or walls that end on it; not walls it
  *  merely crosses), at most max_opening long and with no unknown pixel,
- *  drawn as an 8-connected segment (so it cuts every 4-connected path) joined to the wall pieces at its ends.
+ *  drawn as an 8-connected segment (so it cuts every 4-connected path) joined to the wall pieces at its ends;
+ *  then only the openings of rooms are kept: with all openings closed, a compartment whose border is at
+ *  least room_wall_fraction wall is a room, and an opening with no room on either side is opened (its
+ *  sides join), until every opening left closes a room.
  *  A door, the mouth of a cubicle or of a room open onto a corridor: a gap in the line of a wall.
  *  Returns a mask (1 = opening) of the grid's size; empty lines or max_opening 0 give no opening. */
 std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& walls, const AreaParams& params);
