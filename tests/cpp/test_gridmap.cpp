@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "gridmap/areas.hpp"
 #include "gridmap/builder.hpp"
 
 using namespace knowbot::gridmap;
@@ -205,6 +206,52 @@ void testWallsCellsAreasGraph() {
   CHECK(r.pathBetweenCells(ca, r.cells.pixel_cell[70 * 240 + 70]).size() == 1);
 }
 
+// Two rooms open onto a corridor across their whole width but for the stubs of their walls (as in lab_c):
+// the mouths (44 px) are wider than the corridor (38 px), so a flood from the tags alone gives the
+// corridor's ends to the rooms; the wall openings (gaps between the wall pieces on the line of the rooms'
+// front) close the rooms, and the corridor stays with its own tag.
+void testWallOpeningsCloseRooms() {
+  OccupancyGrid g;
+  g.frame.width = 150;
+  g.frame.height = 102;
+  g.data.assign(150 * 102, static_cast<uint8_t>(CellState::Free));
+  auto occ = [&](int c0, int c1, int r0, int r1) {
+    for (int r = r0; r < r1; ++r)
+      for (int c = c0; c < c1; ++c) g.data[r * 150 + c] = static_cast<uint8_t>(CellState::Occupied);
+  };
+  occ(0, 150, 0, 2), occ(0, 150, 100, 102), occ(0, 2, 0, 102), occ(148, 150, 0, 102);  // outer walls
+  occ(70, 72, 40, 100);                                                                   // the rooms' divider
+  occ(2, 14, 40, 42), occ(58, 82, 40, 42), occ(126, 148, 40, 42);                        // front stubs
+  WallResult w;
+  w.theta = 0;
+  w.u_min = 0, w.u_max = 150, w.v_min = 0, w.v_max = 102;
+  WallLine front, divider;
+  front.axis = 1, front.offset = 40.5;
+  divider.axis = 0, divider.offset = 70.5;
+  w.lines = {front, divider};
+  AreaParams p;
+  p.max_opening = 60;
+  const std::vector<uint8_t> open = wallOpenings(g, w, p);
+  CHECK(open[40 * 150 + 36] == 1 && open[40 * 150 + 104] == 1);  // the two mouths
+  CHECK(open[20 * 150 + 75] == 0 && open[70 * 150 + 36] == 0);
+  int n_open = 0;
+  for (uint8_t v : open) n_open += v;
+  CHECK(n_open >= 88 && n_open <= 100);  // 44 px each, and the joins to the stubs
+  const std::vector<RoomTag> tags = {{75.5, 20.5}, {36.5, 70.5}, {110.5, 70.5}};  // corridor, A, B
+  const AreaResult tagged = segmentAreas(g, tags, {}, false, p, &w);
+  CHECK(tagged.areas.size() == 3);
+  const int corridor = tagged.labels[20 * 150 + 75], a = tagged.labels[70 * 150 + 36], b = tagged.labels[70 * 150 + 110];
+  CHECK(corridor == 1 && a == 2 && b == 3);
+  for (int c : {4, 20, 36, 75, 110, 130, 145}) CHECK(tagged.labels[20 * 150 + c] == corridor && tagged.labels[38 * 150 + c] == corridor);
+  for (int c : {20, 36, 50}) CHECK(tagged.labels[44 * 150 + c] == a);
+  for (int c : {90, 110, 120}) CHECK(tagged.labels[44 * 150 + c] == b);
+  // Without the openings (max_opening 0) the rooms take the corridor's ends.
+  AreaParams p0 = p;
+  p0.max_opening = 0;
+  const AreaResult plain = segmentAreas(g, tags, {}, false, p0, &w);
+  CHECK(plain.labels[38 * 150 + 36] != plain.labels[20 * 150 + 75] || plain.labels[38 * 150 + 110] != plain.labels[20 * 150 + 75]);
+}
+
 void testTagsAndDoors() {
   const GrayImage img = twoRooms();
   BuildInput in = inputFor(img);
@@ -376,7 +423,7 @@ void testBadMaps() {
 int main() {
   const std::vector<std::pair<const char*, std::function<void()>>> tests = {
       {"classify", testClassify}, {"frame", testFrame}, {"walls_cells_areas_graph", testWallsCellsAreasGraph},
-      {"tags_and_doors", testTagsAndDoors}, {"doors_that_join_no_areas", testDoorsThatJoinNoAreas}, {"rotated", testRotated},
+      {"tags_and_doors", testTagsAndDoors}, {"wall_openings_close_rooms", testWallOpeningsCloseRooms}, {"doors_that_join_no_areas", testDoorsThatJoinNoAreas}, {"rotated", testRotated},
       {"thick_walls", testThickWalls}, {"objects", testObjects}, {"bad_maps", testBadMaps}};
   for (const auto& [name, fn] : tests) {
     const int before = failures;
