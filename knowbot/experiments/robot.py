@@ -7,6 +7,7 @@ import random
 from collections import Counter
 from pathlib import Path
 
+from knowbot.errors import KnowbotError
 from knowbot.experiments import ExperimentResult, register
 from knowbot.progress import Progress
 
@@ -132,7 +133,30 @@ def _table_3_6_once(users: int, commands: int, objects: int, seed: int) -> tuple
 
 @register("table-3.7", "Table 3.7: error of the positions learned on tours (16 users, experts and non-experts)")
 def table_3_7(data: Path, out: Path | None, *, users: int = 16, per_user: int = 5, seed: int = 0,
-              world: str = "home") -> ExperimentResult:
+              world: str | tuple[str, ...] = ("office", "home")) -> ExperimentResult:
+    """The experiment in each world (the office, as the thesis's, and the home); the summary's shares are
+    over every object tagged, and per world."""
+    worlds = (world,) if isinstance(world, str) else tuple(world)
+    parts = [_table_3_7_world(w, users, per_user, seed) for w in worlds]
+    bins = (0.1, 0.2, 0.3, 0.4, 0.5)
+    errors = [e for p in parts for e in p[1]]
+    summary = {f"<= {b} m": (sum(e <= b for e in errors) / len(errors) if errors else 0.0) for b in bins}
+    for w, (_, errs, failed) in zip(worlds, parts):
+        summary[f"{w}: <= 0.2 m"] = sum(e <= 0.2 for e in errs) / len(errs) if errs else 0.0
+        summary[f"{w}: tagged / not tagged"] = f"{len(errs)} / {failed}"
+    summary.update({"objects tagged": len(errors), "not tagged": sum(p[2] for p in parts),
+                    "thesis <= 0.2 m": 0.42, "target <= 0.2 m": 0.90})
+    return ExperimentResult(
+        "table-3.7", "Table 3.7: error of the learned positions (share of objects within each bound)",
+        ["world", "user", "kind", "tagged"] + [f"<= {b} m" for b in bins], [r for p in parts for r in p[0]],
+        summary=summary, reference="thesis Table 3.7: 42 % of the positions within 0.2 m",
+        notes=[f"worlds {', '.join(worlds)}; each user tags {per_user} objects on a tour with the real perception "
+               "pipeline (rendered RGB-D, laser dot, segmentation); experts point with 2 cm of error, "
+               "non-experts 8 cm",
+               "an object the robot did not see the dot on after three tries counts as not tagged"])
+
+
+def _table_3_7_world(world: str, users: int, per_user: int, seed: int) -> tuple[list[dict], list[float], int]:
     from knowbot.sim import world_path
     from knowbot.sim.tour import Tour
     from knowbot.sim.users import UserProfile
@@ -142,7 +166,7 @@ def table_3_7(data: Path, out: Path | None, *, users: int = 16, per_user: int = 
     rows = []
     all_errors: list[float] = []
     failed = 0
-    prog = Progress("table-3.7", total=users, delay=0.5)
+    prog = Progress(f"table-3.7 {world}", total=users, delay=0.5)
     for u in range(users):
         expert = u % 2 == 0
         profile = UserProfile(f"user{u + 1}", pointing_error=0.02 if expert else 0.08, expert=expert)
@@ -154,7 +178,7 @@ def table_3_7(data: Path, out: Path | None, *, users: int = 16, per_user: int = 
             try:
                 tour.walk(label)
                 tour.tag(label, tour.user.words_for(o.concept), answer="yes")
-            except Exception:  # noqa: BLE001 - a user who cannot reach the object skips it
+            except KnowbotError:  # a user who cannot reach the object skips it
                 failed += 1
                 continue
             best = None
@@ -169,18 +193,10 @@ def table_3_7(data: Path, out: Path | None, *, users: int = 16, per_user: int = 
                 errors.append(best)
         tour.kb.close()
         all_errors += errors
-        row = {"user": profile.name, "kind": "expert" if expert else "non-expert", "tagged": len(errors)}
+        row = {"world": world, "user": profile.name, "kind": "expert" if expert else "non-expert",
+               "tagged": len(errors)}
         for b in bins:
             row[f"<= {b} m"] = sum(e <= b for e in errors) / len(errors) if errors else None
         rows.append(row)
         prog.step(profile.name)
-    summary = {f"<= {b} m": (sum(e <= b for e in all_errors) / len(all_errors) if all_errors else 0.0) for b in bins}
-    summary.update({"objects tagged": len(all_errors), "not tagged": failed,
-                    "thesis <= 0.2 m": 0.42, "target <= 0.2 m": 0.90})
-    return ExperimentResult(
-        "table-3.7", "Table 3.7: error of the learned positions (share of objects within each bound)",
-        ["user", "kind", "tagged"] + [f"<= {b} m" for b in bins], rows, summary=summary,
-        reference="thesis Table 3.7: 42 % of the positions within 0.2 m",
-        notes=[f"{world} world; each user tags {per_user} objects on a tour with the real perception pipeline "
-               "(rendered RGB-D, laser dot, segmentation); experts point with 2 cm of error, non-experts 8 cm",
-               "an object the robot did not see the dot on after three tries counts as not tagged"])
+    return rows, all_errors, failed

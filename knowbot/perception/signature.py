@@ -84,11 +84,13 @@ class InstanceSignature:
         """The signature completed by its class's typical size ([min, max] of W and D, from the knowledge base).
 
         One view of an object often misses its depth: a top or side seen at a grazing angle gives too short a
-        D, and an object seen only from the front has none (D is then the gap to a wall, or W). Once the user
-        has named the object, its class bounds that extent: an unseen D is brought into [Dmin, Dmax], a seen D
-        shorter than Dmin (with a W that fits the class, so the face seen is the front) is extended to Dmin.
-        The centre moves along the front's normal, away from the face seen, by half the change. Without a
-        range (``None``) or when D already fits, the signature is returned unchanged.
+        D, and an object seen only from the front has none (D is then the gap to a wall, or W: at most an
+        upper bound). Once the user has named the object, its class says more: an unseen D is kept between
+        Dmin and the class's mean depth (the middle of [Dmin, Dmax], the expected value when nothing else is
+        known; a gap shorter than Dmin is another surface, not this object's back); a seen D shorter than
+        Dmin (with a W that fits the class, so the face seen is the front) is extended to Dmin. The centre moves along the front's normal, away from the face
+        seen, by half the change. Without a range (``None``) or when D already fits, the signature is
+        returned unchanged.
         """
         if depth is None or len(depth) != 2 or depth[0] is None or depth[1] is None:
             return self
@@ -100,7 +102,7 @@ class InstanceSignature:
                       or 0.8 * float(width[0]) <= self.width <= 1.25 * float(width[1]))
             d = max(self.depth, dmin) if fits_w else self.depth
         else:
-            d = min(max(self.depth, dmin), dmax)
+            d = min(max(self.depth, dmin), (dmin + dmax) / 2)
         if abs(d - self.depth) < 1e-9:
             return self
         shift = (d - self.depth) / 2  # the front face stays where it was seen

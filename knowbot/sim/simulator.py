@@ -456,7 +456,7 @@ def perceive_pointed(sim: Simulation, *, frames: int = 5, purpose: str = "memori
            origin[2] + 3 * (spot[2] - origin[2]))
     shot = sim._scene.render(cam, sim.robot.pose, LaserPointer(origin, far), DepthNoise(seed=seed + frames))
     try:
-        r = Tagger().tag(shot.frame, None, robot_pose=sim.robot.pose, background=model)
+        r = Tagger(extrinsics=cam.extrinsics).tag(shot.frame, None, robot_pose=sim.robot.pose, background=model)
     except KnowbotError as e:  # the robot did not see the dot: it says so, the dialogue goes on
         sim.log("perception", str(e))
         sim.last_tag = None

@@ -31,9 +31,11 @@ def test_table_3_6_counts_every_command_once():
 
 
 def test_table_3_7_measures_the_learned_positions():
-    res = table_3_7(Path("."), None, users=2, per_user=2, seed=1)
+    res = table_3_7(Path("."), None, users=2, per_user=2, seed=1, world=("home",))
     s = res.summary
     assert s["objects tagged"] + s["not tagged"] == 4
+    assert s["home: tagged / not tagged"] == f"{s['objects tagged']} / {s['not tagged']}"
+    assert {r["world"] for r in res.rows} == {"home"}
     shares = [s[f"<= {b} m"] for b in (0.1, 0.2, 0.3, 0.4, 0.5)]
     assert shares == sorted(shares) and all(0.0 <= x <= 1.0 for x in shares)
     assert s["objects tagged"] >= 1 and shares[-1] > 0

@@ -20,14 +20,16 @@ def _sig(**kw) -> InstanceSignature:
     return InstanceSignature(**base)
 
 
-def test_an_unseen_depth_is_brought_into_the_class_range():
+def test_an_unseen_depth_is_the_class_mean_depth():
     s = _sig().with_typical_size([0.3, 2.2], [0.02, 0.6])  # a television seen from the front only
-    assert s.depth == pytest.approx(0.6)
+    assert s.depth == pytest.approx(0.31)  # the class's mean depth
     # the front face stays where it was seen (x + D/2 along theta): the centre moves towards it
     assert s.x + s.depth / 2 == pytest.approx(1.0 + 1.18 / 2)
     assert s.y == pytest.approx(2.0)
-    s = _sig(depth=0.01).with_typical_size(None, [0.02, 0.6])
-    assert s.depth == pytest.approx(0.02) and s.x == pytest.approx(1.0 - 0.005)
+    s = _sig(depth=0.2).with_typical_size(None, [0.02, 0.6])  # the gap to a wall bounds it
+    assert s.depth == pytest.approx(0.2)
+    s = _sig(depth=0.1).with_typical_size(None, [0.5, 0.7])  # a gap too short for an oven: another surface
+    assert s.depth == pytest.approx(0.5) and s.x == pytest.approx(1.0 - 0.2)
 
 
 def test_a_short_seen_depth_is_extended_only_when_the_front_fits_the_class():
