@@ -40,6 +40,9 @@ class DialogueState:
     silence: bool = False
     noun: str = "it"
     message: str = ""
+    view: Any = None          # the normalised front view of the object pointed at (re-recognition)
+    known_here: bool = False  # a known object is where the user points
+    recognition: Any = None   # the gallery's best match for an object not known there
 
 
 #: What :meth:`Agent.hear` gets for speech the recogniser rejected: something was said (not silence), and
@@ -58,16 +61,21 @@ class Agent:
         user_position: ``() -> (x, y)`` of the user (for "look at me", "come closer").
         user_label: the user the robot follows: of the people its laser sees, the one it re-identifies as
             the user (in the simulation, by the person's identity); None follows the closest person.
+        view: ``() -> dict | None``: the normalised front view of the last object perceived
+            (``TagResult.view``); the robot keeps the views of what it memorizes to recognise the class of
+            an object it has not been told about (RecognizeObject, thesis Fig. 3.7).
         max_ticks: a safety bound on one ``hear()`` (simulated steps).
     """
 
     def __init__(self, robot: Any, kb: Any, *, parser: Parser | None = None,
                  perceive: Callable[[str], Any] | None = None, user_position: Callable[[], Any] | None = None,
                  tick: Callable[[], None] | None = None, max_ticks: int = 20000, trace: Any = None,
-                 user_label: str | None = None) -> None:
+                 user_label: str | None = None, view: Callable[[], Any] | None = None) -> None:
         self.robot, self.kb = robot, kb
         self.parser = parser or Parser(Lexicon.from_kb(kb))
         self.perceive = perceive or (lambda purpose: None)
+        self.view = view
+        self._gallery: Any = None
         self.user_position = user_position
         self.tick = tick or (lambda: None)
         self.max_ticks = max_ticks
@@ -155,6 +163,10 @@ class Agent:
             return s.reached
         if atom == "HeardStop":
             return s.heard_stop
+        if atom == "KnownHere":
+            return s.known_here
+        if atom == "Recognized":
+            return s.recognition is not None
         return None
 
     # ---- helpers for the actions ----------------------------------------------------------------------
@@ -300,11 +312,14 @@ class Agent:
                 now = self.ctx.now() if self.ctx else 0.0
                 self.t0 = now if self.t0 is None else self.t0
                 s.signature = agent.perceive(self.purpose)
+                s.view = agent.view() if (s.signature is not None and agent.view is not None) else None
                 if s.signature is not None:
                     agent.say("*beep*")
                     # "here", "there it is": words that came with the pointing, not a command
-                    if self.purpose != "memorize" and s.inbox and not agent.parser.parse(s.inbox[0]):
-                        s.inbox.pop(0)
+                    if self.purpose != "memorize" and s.inbox:
+                        said = agent.parser.parse(s.inbox[0])
+                        if not said or (self.purpose == "identify" and said[0].name == "Identify"):
+                            s.inbox.pop(0)  # or the question asked again as the user points once more
                     return Status.FINISHED
                 if s.inbox:
                     # "this is the ..." said with no dot seen: the naming goes with the failed pointing (the
@@ -384,6 +399,7 @@ class Agent:
                 "lookat": lambda c: Wait(agent._look_at),
                 "getcloser": lambda c: Wait(agent._get_closer),
                 "recognize": lambda c: Instant(agent._recognize),
+                "match": lambda c: Instant(agent._match_view),
                 "stop": lambda c: Instant(agent.robot.stop),
             }
 
@@ -490,8 +506,9 @@ class Agent:
                 if how == "keep":
                     s.memorize.message = f"Ok, I have kept it and I have memorized the {self.kb.concept(self.kb.instance(s.memorize.label)['concept'])['name']}."
             if s.memorize.label:
-                self.parser.learn(s.memorize.label.replace("_", " "), label=s.memorize.label,
-                                  concept=self.kb.instance(s.memorize.label)["concept"])
+                concept = self.kb.instance(s.memorize.label)["concept"]
+                self.parser.learn(s.memorize.label.replace("_", " "), label=s.memorize.label, concept=concept)
+                self._remember_view(s.memorize.label, concept)
         except KnowbotError as e:
             s.memorize = _Failed(f"I cannot memorize it: {e.problem}")
 
@@ -546,15 +563,55 @@ class Agent:
             self.robot.go_to(ux - 0.7 * (ux - x) / d, uy - 0.7 * (uy - y) / d)
 
     def _recognize(self) -> None:
+        """TellObjectKnown: the known object where the user points (within 0.5 m of the dot's object)."""
         s = self.state
         sig = s.signature
         near = []
         for inst in self.kb.instances():
             if self.kb.concept(inst["concept"])["top"] == "Object" and math.hypot(inst["x"] - sig.x, inst["y"] - sig.y) < 0.5:
                 near.append(inst)
+        s.known_here = bool(near)
         if near:
             best = min(near, key=lambda i: math.hypot(i["x"] - sig.x, i["y"] - sig.y))
             s.message = f"This is the {self._name(best['label'])}."
+        else:
+            s.message = "I do not know this object."
+
+    # ---- re-recognition (RecognizeObject) -------------------------------------------------------------
+    @property
+    def gallery(self) -> Any:
+        """The normalised views of the objects memorized (:class:`knowbot.perception.InstanceGallery`)."""
+        if self._gallery is None:
+            from knowbot.perception import InstanceGallery
+
+            self._gallery = InstanceGallery()
+        return self._gallery
+
+    def _remember_view(self, label: str, concept: str) -> None:
+        view = self.state.view
+        if view is None:
+            return
+        try:
+            self.gallery.add(label, concept, view)
+        except KnowbotError:  # a view without features: nothing to recognise it by later
+            pass
+
+    def _match_view(self) -> None:
+        """RecognizeObject: the class of an object nobody named, from the views of those memorized."""
+        s = self.state
+        s.recognition = None
+        if s.view is not None and self._gallery is not None and len(self._gallery):
+            try:
+                r = self._gallery.recognise(s.view)
+            except KnowbotError:
+                r = None
+            if r is not None and r.best is not None:
+                s.recognition = r.best
+        if s.recognition is not None:
+            m = s.recognition
+            name = self.kb.concept(m.concept)["name"]
+            s.message = (f"I do not know this object, but it looks like {_article(name)} {name}, "
+                         f"like the {self._name(m.label)}.")
         else:
             s.message = "I do not know this object."
 
@@ -572,3 +629,7 @@ def _plural(noun: str) -> str:
     if noun.endswith("y") and noun[-2:-1] not in "aeiou":
         return noun[:-1] + "ies"
     return noun + "s"
+
+
+def _article(noun: str) -> str:
+    return "an" if noun[:1].lower() in "aeiou" else "a"

@@ -5,7 +5,7 @@ the implementation in :mod:`knowbot.behaviours.agent`, the parameter says what t
 Conditions (answered by the agent's condition checker): ``cmd_<Frame>`` (the frame of the last command),
 ``KB_OK``, ``KB_NONE``, ``KB_MULTI``, ``KB_Conflict`` (the knowledge base's last answer), ``DotDetected``,
 ``UserLabel``, ``Yes``, ``No``, ``UserSpecification_ANY``, ``UserSpecification_DETAILS``, ``Reached``,
-``PersonLost``, ``HeardStop``. Context places: ``CCategorize``, ``CConfirm`` (Memorize),
+``PersonLost``, ``HeardStop``, ``KnownHere``, ``Recognized``. Context places: ``CCategorize``, ``CConfirm`` (Memorize),
 ``CWhichPlace`` (GoToPlace).
 """
 from __future__ import annotations
@@ -110,7 +110,7 @@ def goto_place_plan() -> PlanBuilder:
 
 
 def simple_plans() -> list[PlanBuilder]:
-    """Forget, Update, Home, Follow, Turn, LookAt, GetCloser, TellObjectKnown, StopRobot."""
+    """Forget, Update, Home, Follow, Turn, LookAt, GetCloser, TellObjectKnown, RecognizeObject, StopRobot."""
     out = []
     b = PlanBuilder("Forget")
     g = b.action("ground_theme", b.init)
@@ -158,7 +158,13 @@ def simple_plans() -> list[PlanBuilder]:
     b = PlanBuilder("TellObjectKnown")
     dot, seen, unseen = b.sensing("waitdot_identify", b.init, "DotDetected")
     b.goal(b.action("say_nodot", unseen).output)
-    b.goal(b.action("say_whatitis", b.action("recognize_object", seen).output).output)
+    known, unknown = b.branch(b.action("recognize_object", seen).output, ["KnownHere", "(not KnownHere)"])
+    b.goal(b.action("say_whatitis", known).output)
+    b.goal(b.subplan("RecognizeObject", unknown).output)  # nothing known there: what does it look like?
+    out.append(b)
+
+    b = PlanBuilder("RecognizeObject")  # thesis Fig. 3.7: the class from the views of those memorized
+    b.goal(b.action("say_whatitis", b.action("match_gallery", b.init).output).output)
     out.append(b)
 
     b = PlanBuilder("StopRobot")

@@ -87,7 +87,8 @@ class Tour:
         self.user = SimUser(self.sim, profile or UserProfile("tour user"), seed=seed)
         self.agent = Agent(self.sim.robot, self.kb, perceive=lambda purpose: perceive_pointed(self.sim, purpose=purpose),
                            user_position=lambda: self.user.position, tick=self.sim.tick,
-                           user_label=self.user.label)
+                           user_label=self.user.label,
+                           view=lambda: getattr(getattr(self.sim, "last_tag", None), "view", None))
         self.result = TourResult(str(getattr(self.sim.world, "path", "")))
         self.voice = None
         if voice:  # the user speaks (espeak-ng), the robot listens (pocketsphinx) and answers aloud
@@ -133,20 +134,36 @@ class Tour:
             self.user.stop_pointing()
             if not any("laser dot" in x for x in r):
                 break
-            o = self.sim.object(label)
-            side = math.pi / 3 * (1 if attempt == 0 else -1)
-            p = self.sim.standoff_pose(o.x, o.y, o.theta + side, distance=1.2)
-            if p is not None:
-                self.user.walk_to(p[0], p[1])
-                for _ in range(400):
-                    self.sim.tick()
-                    if not self.user.person.path:
-                        break
+            self._step_aside(label, attempt)
         if answer is not None and any("keep" in x for x in r):
             r = r + self.say(answer)
         elif answer is not None and note and self.result.turns:  # the conflict the tour meant did not arise
             self.result.turns[-1].note = "no conflict after all: the robot placed it in another cell"
         return r
+
+
+    def ask_pointing(self, label: str, text: str, note: str = "") -> list[str]:
+        """The user points at ``label`` and asks (``what is this``); when the robot does not see the dot,
+        the user steps aside and asks again (twice at most)."""
+        for attempt in range(3):
+            self.user.point_at(label)
+            r = self.say(text, note if attempt == 0 else "again, from another place")
+            self.user.stop_pointing()
+            if "*beep*" in r:
+                break
+            self._step_aside(label, attempt)
+        return r
+
+    def _step_aside(self, label: str, attempt: int) -> None:
+        o = self.sim.object(label)
+        side = math.pi / 3 * (1 if attempt == 0 else -1)
+        p = self.sim.standoff_pose(o.x, o.y, o.theta + side, distance=1.2)
+        if p is not None:
+            self.user.walk_to(p[0], p[1])
+            for _ in range(400):
+                self.sim.tick()
+                if not self.user.person.path:
+                    break
 
 
 def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = None,
@@ -188,9 +205,7 @@ def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = N
                          "a clarification with a spatial relation")
         elif kind == "identify":
             tour.walk(step[1])
-            tour.user.point_at(step[1])
-            tour.say("what is this", "the user points at an object the robot learned")
-            tour.user.stop_pointing()
+            tour.ask_pointing(step[1], "what is this", "the user points at an object the robot learned")
         if progress:
             progress(kind)
     tour.say("go home")

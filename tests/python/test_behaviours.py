@@ -233,3 +233,52 @@ def test_chat_keeps_the_knowledge_between_sessions(run_cli, monkeypatch, tmp_pat
     rc, out, err = run_cli("chat", "--kb", kb)
     assert rc == 0, err
     assert "ROBOT: OK. I am going to the fridge." in out  # learned in the first session
+
+
+def test_recognize_object_by_the_views_of_what_was_memorized(office):
+    """TellObjectKnown -> RecognizeObject (thesis Fig. 3.7): nothing is known where the user points, so the
+    robot matches the object's view against the views of the objects it memorized."""
+    from knowbot.perception import Tagger, camera_extrinsics
+    from knowbot.perception.synthetic import DepthNoise, LaserPointer, SimObject, SimScene
+
+    from perception_scenes import CAMERA, texture
+
+    tagger = Tagger(extrinsics=camera_extrinsics(CAMERA.mount_height, CAMERA.tilt))
+
+    def tagged(tex_seed, x, y, theta, robot, seed):
+        scene = SimScene([SimObject.box("o", x, y, theta, 0.5, 0.3, 0.5, texture=texture(tex_seed))])
+        th = robot[2]
+        hand = (robot[0] + 0.3 * math.cos(th) + 0.8 * math.sin(th), robot[1] + 0.3 * math.sin(th) - 0.8 * math.cos(th), 1.3)
+        shot = scene.render(CAMERA, robot, LaserPointer(hand, scene.objects[0].front_point(0.0, 0.6)), DepthNoise(seed=seed))
+        r = tagger.tag(shot.frame, shot.dot, robot_pose=robot)
+        assert r.tagged
+        return r
+
+    sim = office
+    sim.robot.stop()
+    kb = KnowledgeBase()
+    kb.load_semantic_map(sim.sgm)
+    kb.load_world(_empty_world(sim.world))
+    last = {"r": None}
+    a = Agent(sim.robot, kb, perceive=lambda purpose: last["r"].signature if last["r"] else None, tick=sim.tick,
+              view=lambda: last["r"].view if last["r"] else None)
+    base = (15.0, 5.0)  # lab1
+    try:
+        a.hear("memorize")
+        last["r"] = tagged(1, base[0] + 1.6, base[1], math.pi, (base[0], base[1], 0.0), 50)
+        assert a.hear("this is the plug")[-1] == "I have memorized a socket."
+        assert len(a.gallery) == 1
+        # another plug, elsewhere, seen from another pose: nothing is known there
+        robot = (base[0] + 0.5, base[1] + 0.3, 0.2)
+        last["r"] = tagged(1, base[0] + 2.3, base[1] + 0.9, math.pi + 0.5, robot, 52)
+        assert math.hypot(last["r"].signature.x - (base[0] + 1.6), last["r"].signature.y - base[1]) > 0.5
+        r = a.hear("what is this")
+        assert r[-1] == "I do not know this object, but it looks like a socket, like the socket."
+        # an object that looks like nothing memorized
+        last["r"] = tagged(7, base[0] + 2.3, base[1] + 0.9, math.pi + 0.5, robot, 53)
+        assert a.hear("what is this")[-1] == "I do not know this object."
+        # the known one: it is named
+        last["r"] = tagged(1, base[0] + 1.6, base[1], math.pi, (base[0], base[1], 0.0), 54)
+        assert a.hear("what is this")[-1] == "This is the socket."
+    finally:
+        kb.close()
