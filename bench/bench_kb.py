@@ -9,14 +9,14 @@ application's would.
 from __future__ import annotations
 
 import argparse
-import json
 import math
-import platform
 import random
 import statistics
 import sys
 import time
 from pathlib import Path
+
+from _results import finish
 
 from knowbot.kb import KnowledgeBase
 from knowbot.progress import Progress
@@ -95,13 +95,7 @@ def main(argv: list[str] | None = None) -> int:
         if r["objects"] == 10000:
             met["ground_10000_ms"] = r["ground_median_ms"] < 10.0
     met["memorize_ms"] = all(r["memorize_median_ms"] < 1.0 for r in rows)
-    doc = {"benchmark": "kb", "python": sys.version.split()[0], "machine": platform.machine(),
-           "queries": QUERIES, "results": rows, "targets": targets, "met": met}
-    if a.out:
-        Path(a.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.out).write_text(json.dumps(doc, indent=2))
-    print("targets met:", met)
-    return 0
+    return finish("kb", {"queries": QUERIES, "results": rows, "targets": targets, "met": met}, a.out)
 
 
 if __name__ == "__main__":

@@ -9,14 +9,14 @@ whole floor) with 20 feedback. Results as JSON (``--out``).
 from __future__ import annotations
 
 import argparse
-import json
 import math
-import platform
 import random
 import statistics
 import sys
 import time
 from pathlib import Path
+
+from _results import finish
 
 import numpy as np
 
@@ -122,14 +122,9 @@ def main(argv: list[str] | None = None) -> int:
     prog.step("blocks")
     print(f"blocks world: {blocks['command']}: median {blocks['median_ms']:.3f} ms")
     met = {"goal_pose_ms": all(r["median_ms"] < 10.0 for r in rows)}
-    doc = {"benchmark": "profile", "python": sys.version.split()[0], "machine": platform.machine(),
-           "floor": {"width_m": 20.0, "height_m": 20.0, "resolution_m": 0.05, "cells": 400 * 400, "furniture": 60},
-           "goal_poses": rows, "blocks": blocks, "targets": {"goal_pose_ms": 10.0}, "met": met}
-    if a.out:
-        Path(a.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.out).write_text(json.dumps(doc, indent=2))
-    print("targets met:", met)
-    return 0
+    floor_doc = {"width_m": 20.0, "height_m": 20.0, "resolution_m": 0.05, "cells": 400 * 400, "furniture": 60}
+    return finish("profile", {"floor": floor_doc, "goal_poses": rows, "blocks": blocks,
+                              "targets": {"goal_pose_ms": 10.0}, "met": met}, a.out)
 
 
 if __name__ == "__main__":

@@ -7,12 +7,12 @@ was this process's), commands, and wall time per 30 commands. Results as JSON (`
 from __future__ import annotations
 
 import argparse
-import json
-import platform
 import statistics
 import sys
 import time
 from pathlib import Path
+
+from _results import finish
 
 from knowbot.progress import Progress
 
@@ -47,13 +47,7 @@ def main(argv: list[str] | None = None) -> int:
               f"{row['wall_s_per_30_commands']:.1f} s per 30 commands")
     met = {"tour_30_commands_under_20_s": all(r["wall_s_per_30_commands"] < 20.0 and
                                                min(x["commands"] for x in r["runs"]) >= 30 for r in rows)}
-    doc = {"benchmark": "tour", "python": sys.version.split()[0], "machine": platform.machine(),
-           "tours": rows, "targets": {"wall_s_per_30_commands": 20.0}, "met": met}
-    if a.out:
-        Path(a.out).parent.mkdir(parents=True, exist_ok=True)
-        Path(a.out).write_text(json.dumps(doc, indent=2))
-    print("targets met:", met)
-    return 0
+    return finish("tour", {"tours": rows, "targets": {"wall_s_per_30_commands": 20.0}, "met": met}, a.out)
 
 
 if __name__ == "__main__":

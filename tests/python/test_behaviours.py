@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import io
 import math
-from dataclasses import dataclass
 
 import pytest
 
@@ -15,17 +14,9 @@ from knowbot.sim import world_path
 from knowbot.sim.simulator import Simulation
 from knowbot.sim.tour import _empty_world
 
+from robot_fakes import Seen
 
-@dataclass
-class Seen:
-    """What perception would report (the plan logic is under test here, not the camera)."""
-    x: float
-    y: float
-    theta: float = 0.0
-    width: float = 0.3
-    height: float = 0.5
-    depth: float = 0.3
-    colour: str = "grey"
+
 
 
 @pytest.fixture(scope="module")

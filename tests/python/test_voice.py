@@ -55,17 +55,7 @@ def test_a_spoken_command_reaches_the_dialogue_and_is_answered_aloud(voiced, tmp
 
 
 def test_the_grammar_follows_the_context_and_the_lexicon(voiced):
-    from dataclasses import dataclass
-
-    @dataclass
-    class Seen:
-        x: float
-        y: float
-        theta: float = 0.0
-        width: float = 0.5
-        height: float = 0.8
-        depth: float = 0.5
-        colour: str = "grey"
+    from robot_fakes import Seen
 
     agent = voiced.agent
     assert voiced.grammar_sets() == ["command"]
