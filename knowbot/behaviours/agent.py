@@ -605,8 +605,15 @@ class Agent:
                 r = self._gallery.recognise(s.view)
             except KnowbotError:
                 r = None
-            if r is not None and r.best is not None:
-                s.recognition = r.best
+            for m in (r.ranked if r is not None else []):  # the best that is still known (not forgotten)
+                if m.score < self._gallery.min_score or m.score <= 0:
+                    break
+                try:
+                    self.kb.instance(m.label)
+                except KnowbotError:
+                    continue
+                s.recognition = m
+                break
         if s.recognition is not None:
             m = s.recognition
             name = self.kb.concept(m.concept)["name"]

@@ -271,5 +271,9 @@ def test_recognize_object_by_the_views_of_what_was_memorized(office):
         # the known one: it is named
         last["r"] = tagged(1, base[0] + 1.6, base[1], math.pi, (base[0], base[1], 0.0), 54)
         assert a.hear("what is this")[-1] == "This is the socket."
+        # forgotten, it is no model any more
+        assert a.hear("forget the socket")[-1].startswith("I have forgotten")
+        last["r"] = tagged(1, base[0] + 2.3, base[1] + 0.9, math.pi + 0.5, robot, 55)
+        assert a.hear("what is this")[-1] == "I do not know this object."
     finally:
         kb.close()
