@@ -188,15 +188,27 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                     small.entries[t] = e
                     small.first[t[0]] = max(small.first.get(t[0], 0), len(t))
             small.relations = full.relations
-            rec = Recognizer({"commands": to_jsgf(small, ("command", "categorize", "confirm", "which_place"))})
+            small.proper = set(full.proper)
+            # contextual grammars (thesis §3.4.3): each command is heard on the grammar of its context,
+            # the command grammar plus the context's (categorize, confirm, which place)
+            contexts = sorted({c["context"] for c in cmds})
+            rec = Recognizer({ctx: to_jsgf(small, active_grammars([ctx] if ctx != "command" else []), name=ctx)
+                              for ctx in contexts})
             spoken = cmds[::speech_every]
             notes.append(f"speech: every {speech_every}th command ({len(spoken)}), espeak-ng voices en-us and en-gb, "
-                         "clean and with white noise at 10 dB SNR, recognised by pocketsphinx on the grammar "
-                         f"restricted to the corpus's names ({len(small.entries)} names)")
+                         "clean and with white noise at 10 dB SNR, recognised by pocketsphinx on the grammar of the "
+                         f"command's context restricted to the corpus's names ({len(small.entries)} names)")
             for voice, noise in (("en-us", None), ("en-gb", None), ("en-us", 10), ("en-gb", 10)):
-                res = speech_run([c["text"] for c in spoken], "", voices=(voice,), noise_db=(noise,), recognizer=rec,
-                                 progress=f"table-3.5 speech {voice} {noise or 'clean'}")
-                hyps = [r[3] for r in res]
+                hyp_of: dict[int, str] = {}
+                for ctx in contexts:
+                    idx = [i for i, c in enumerate(spoken) if c["context"] == ctx]
+                    if not idx:
+                        continue
+                    rec.activate(ctx)
+                    res = speech_run([spoken[i]["text"] for i in idx], "", voices=(voice,), noise_db=(noise,),
+                                     recognizer=rec, progress=f"table-3.5 speech {voice} {noise or 'clean'} {ctx}")
+                    hyp_of.update({i: r[3] for i, r in zip(idx, res)})
+                hyps = [hyp_of[i] for i in range(len(spoken))]
                 items = [(c, parse_text(h, c["context"])) for c, h in zip(spoken, hyps)]
                 s = recognition_scores(items)
                 rows.append({"input": f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean"),

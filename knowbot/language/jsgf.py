@@ -14,11 +14,14 @@ from typing import Iterable
 
 from knowbot.language.grammar import GRAMMARS, MANNER as MANNER_WORDS, FrameRule, Grammar, Role
 from knowbot.language.lexicon import AREA, OBJECT, PERSON, STRUCTURE, Lexicon
-from knowbot.language.parse import ADJECTIVES, COLOURS
+from knowbot.language.parse import ADJECTIVES, COLOURS, PRONOUNS
 
 _WORD = re.compile(r"^[a-z][a-z0-9'-]*$")
 # few determiners: synthetic "the" is easily heard as "that" when both are allowed everywhere
-DETERMINERS = ("the", "a", "an", "my")
+DETERMINERS = ("the", "a", "an", "my", "this", "that")
+NOT_SPOKEN = ("these", "those")
+"""Pronouns of the text parser left out of the speech grammar's noun phrases: plural, as the grammar's
+names are singular (on espeak-ng speech they took the place of "this")."""
 ATTACH = ("of", "near", "next to", "close to", "in", "on", "at", "behind", "in front of", "on the left of",
           "on the right of", "to the left of", "to the right of", "beside", "under", "far from",
           "nearest to", "closest to")
@@ -50,18 +53,29 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
     rules = (grammar or Grammar()).active(gs)
     name = name or "_".join(gs)
     lines = ["#JSGF V1.0;", f"grammar {name};", ""]
-    nouns = {c: lexicon.phrases([c], plurals=False) for c in (AREA, OBJECT, STRUCTURE, PERSON)}
-    for c, words in nouns.items():
-        lines.append(f"<noun_{c.lower()}> = {_alt(words, known)};")
+    # common nouns take a determiner ("go to the kitchen", never "go to kitchen"); names and pronouns
+    # take none: an optional determiner everywhere let "the" vanish or turn into an adjective
+    nouns, names = {}, {}
+    for c in (AREA, OBJECT, STRUCTURE, PERSON):
+        bare = [p for p in lexicon.phrases([c], plurals=False)
+                if tuple(p.split()) in lexicon.proper or p in PRONOUNS]
+        nouns[c] = _alt(set(lexicon.phrases([c], plurals=False)) - set(bare), known)
+        names[c] = _alt(set(bare) | {p for p, cl in PRONOUNS.items() if c in cl and p not in NOT_SPOKEN}, known)
+    for c in nouns:
+        lines.append(f"<noun_{c.lower()}> = {nouns[c]};")
+        if names[c] != "<VOID>":
+            lines.append(f"<name_{c.lower()}> = {names[c]};")
     lines.append(f"<det> = {_alt(DETERMINERS, known)};")
     lines.append(f"<adj> = {_alt(sorted(set(COLOURS) | {'big', 'small', 'large', 'little', 'tall', 'nearest', 'closest'}), known)};")
-    lines.append("<noun_any> = " + " | ".join(f"<noun_{c.lower()}>" for c in nouns) + ";")
-    lines.append(f"<attach> = {_alt(ATTACH, known)} [<det>] <noun_any>;")
+    all_classes = (AREA, OBJECT, STRUCTURE, PERSON)
+    lines.append(f"<attach> = {_alt(ATTACH, known)} {_np_body(all_classes, names)};")
     used_np: set[tuple[str, ...]] = set()
     bodies = []
     for k, rule in enumerate(rules):
         parts = [_alt((lu for lu in rule.lus if lu), known)] if any(rule.lus) else []
-        needed = next((r for r in rule.roles if r.name in rule.needs and r.kind != "agent"), None)
+        # one needed role is required; with several ("Goal" or "Beneficiary") any one will do, so none is
+        needed = next((r for r in rule.roles if r.name in rule.needs and r.kind != "agent"), None) \
+            if len(rule.needs) == 1 else None
         start_roles = [r for r in rule.roles if r.kind != "agent"]
         if rule.copula and start_roles:
             subj = start_roles[0]
@@ -78,12 +92,20 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
         bodies.append(f"<{rname}>")
     for cls in sorted(used_np):
         key = "_".join(c.lower() for c in cls)
-        lines.append(f"<np_{key}> = [<det>] [<adj>] (" + " | ".join(f"<noun_{c.lower()}>" for c in cls) + ");")
+        lines.append(f"<np_{key}> = {_np_body(cls, names)};")
     lines.append(f"<polite> = {_alt(POLITE, known)};")
     # pocketsphinx expands every rule reference: one attached phrase at the end of the utterance keeps
     # the grammar's network small ("go to the socket | near the emergency door")
     lines.append("public <utterance> = [<polite>] (" + " | ".join(bodies) + ") [<attach>] [please];")
     return "\n".join(lines) + "\n"
+
+
+def _np_body(classes: Iterable[str], names: dict[str, str]) -> str:
+    """A noun phrase of these classes: a determiner, an optional adjective and a common noun, or a name."""
+    cls = tuple(classes)
+    common = "<det> [<adj>] (" + " | ".join(f"<noun_{c.lower()}>" for c in cls) + ")"
+    proper = [f"<name_{c.lower()}>" for c in cls if names.get(c, "<VOID>") != "<VOID>"]
+    return f"(({common}) | " + " | ".join(proper) + ")" if proper else f"({common})"
 
 
 def _role(role: Role, used_np: set, known: set[str] | None) -> str:

@@ -36,6 +36,8 @@ class Lexicon:
         self.first: dict[str, int] = {}  # first word -> longest entry starting with it
         self.relations: dict[tuple[str, ...], str] = {}
         self.plural_forms: set[tuple[str, ...]] = set()
+        self.proper: set[tuple[str, ...]] = set()
+        """Proper names (people's first names, added with ``proper=True``): they take no determiner."""
         self.version = 0
 
     @classmethod
@@ -50,7 +52,7 @@ class Lexicon:
         for word, label, concept in doc["labels"]:
             lx.add(word, label=label, concept=concept, classes=lx.classes_of_concept(concept))
         for name in names:
-            lx.add(name, concept="Person", classes={OBJECT, PERSON})
+            lx.add(name, concept="Person", classes={OBJECT, PERSON}, proper=True)
         for words, rel in doc["relations"]:
             lx.relations[tuple(words.split())] = rel
         return lx
@@ -62,13 +64,16 @@ class Lexicon:
         return set()
 
     def add(self, words: str | Iterable[str], *, concept: str | None = None, label: str | None = None,
-            classes: Iterable[str] = ()) -> None:
-        """Adds a name (and its plural): of a concept, or of an instance label."""
+            classes: Iterable[str] = (), proper: bool = False) -> None:
+        """Adds a name (and its plural): of a concept, or of an instance label; ``proper``: a proper
+        name (a person's name: no plural, no determiner)."""
         toks = tuple(words.lower().split()) if isinstance(words, str) else tuple(words)
         if not toks:
             return
         forms = {toks}
-        if not toks[-1].endswith("s"):
+        if proper:
+            self.proper.add(toks)
+        elif not toks[-1].endswith("s"):
             plural = toks[:-1] + (_plural(toks[-1]),)
             forms.add(plural)
             if plural not in self.entries:

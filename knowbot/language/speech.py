@@ -654,6 +654,35 @@ silence (synthetic speech, edited files) before or after an utterance make it lo
 commands with 0.25 s of silence around them, 29 of 40 right without the floor, 39 of 40 with it)."""
 
 
+WORD_PENALTY = 0.2
+"""pocketsphinx's word insertion probability (its default is 0.65). Chosen with ``alt_pronunciations``
+off on development commands of the corpus (``commands.yaml``, offsets 2 and 7 of every 10; the
+experiment speaks offsets 0 of every 5): on espeak-ng speech the grammar search inserted short words
+("look for the" heard as "look at the", "the cup at a keys"), and the dictionary's alternative
+pronunciations of function words ("the" as DH IY, "a" as EY) let it swap them. Word error rate on those
+development commands, en-us / en-gb: 0.18 / 0.42 with pocketsphinx's defaults, 0.17 / 0.33 with these."""
+
+
+def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
+    """pocketsphinx 5 reads the acoustic model's ``feat.params`` over the settings it is given, so a
+    feature setting such as ``remove_noise=False`` or ``cmn="live"`` was silently dropped: set again
+    what differs and rebuild the front end."""
+    changed = False
+    for k, v in settings.items():
+        if k in ("hmm", "dict", "lm", "loglevel"):
+            continue
+        try:
+            now = decoder.config[k]
+        except KeyError:
+            continue
+        if v is not None and now != v and not (isinstance(v, float) and isinstance(now, float)
+                                                and math.isclose(v, now, rel_tol=1e-6)):
+            decoder.config[k] = v
+            changed = True
+    if changed:
+        decoder.reinit_feat()
+
+
 def _trim(x: np.ndarray, margin: float) -> tuple[np.ndarray, float]:
     """Cuts the audio to its loud frames (:func:`_loud_frames`) with ``margin`` seconds either side,
     so that the decoder sees the same amount of silence around an utterance whatever the input has
@@ -686,6 +715,9 @@ class Recognizer:
             :meth:`recognize_stream` for recordings).
         beam: pocketsphinx's HMM beam (1e-60; wider than its 1e-48 default, which loses sentences).
         word_beam: pocketsphinx's word-exit beam (1e-40).
+        word_penalty: pocketsphinx's word insertion probability ``wip`` (``WORD_PENALTY``).
+        alt_pronunciations: let grammar words take the dictionary's other pronunciations too
+            (pocketsphinx's ``fsgusealtpron``; off by default, see ``WORD_PENALTY``).
         noise_floor: RMS of the Gaussian noise added before decoding (int16 units, default
             ``NOISE_FLOOR``; 0 for none).
         margin_seconds: silence kept before the first and after the last loud frame (0.25 s);
@@ -700,6 +732,7 @@ class Recognizer:
     def __init__(self, grammars: Mapping[str, str] | None = None, *, threshold: float = 0.5,
                  max_seconds: float = 60.0, beam: float = 1e-60, word_beam: float = 1e-40,
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
+                 word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  **config: Any) -> None:
         from pocketsphinx import Decoder
 
@@ -716,11 +749,15 @@ class Recognizer:
         if not 0.05 <= margin_seconds <= 5.0:
             raise KnowbotError(f"margin_seconds must be 0.05..5, not {margin_seconds}", field="margin_seconds")
         self.margin_seconds = float(margin_seconds)
+        if not word_penalty > 0:
+            raise KnowbotError(f"word_penalty must be positive, not {word_penalty}", field="word_penalty")
         settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=False, cmn="batch", beam=beam,
-                        pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE)
+                        pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE, wip=float(word_penalty),
+                        fsgusealtpron=bool(alt_pronunciations))
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
+            _apply_feature_settings(self._decoder, settings)
             self._decoder.add_allphone_file(PHONE_LOOP)
         except (RuntimeError, ValueError, KeyError) as e:
             raise KnowbotError(f"pocketsphinx cannot start with these settings: {e}") from None
