@@ -191,3 +191,45 @@ def test_generalises_to_blind_commands(p):
     assert len(doc["commands"]) == 80
     assert prf(F["tp"], F["fp"], F["fn"])[2] >= 0.95
     assert prf(E["tp"], E["fp"], E["fn"])[2] >= 0.90
+
+
+def _accepts(grammar: str):
+    ps = pytest.importorskip("pocketsphinx", reason="pocketsphinx is not installed")
+    import os
+
+    fsg = ps.Decoder(lm=None, logfn=os.devnull).parse_jsgf(grammar)
+    return lambda s: bool(fsg.accept(s))
+
+
+def _small_lexicon() -> Lexicon:
+    small = Lexicon()
+    for w, c in (("kitchen", "Area"), ("cup", "Object"), ("door", "StructuralElement"), ("person", "Person")):
+        small.add(w, concept=w.title(), classes={c} | ({"Object"} if c == "Person" else set()))
+    small.add("luca", concept="Person", classes={"Object", "Person"}, proper=True)
+    return small
+
+
+def test_lexicon_proper_names_have_no_plural():
+    lx = _small_lexicon()
+    assert ("luca",) in lx.proper and ("lucas",) not in lx.entries
+    assert ("cups",) in lx.entries and ("cup",) not in lx.proper
+    assert ("maria",) in default_parser().lexicon.proper
+
+
+def test_jsgf_noun_phrases_follow_english_determiners():
+    # a common noun takes a determiner, a name or a pronoun none: an optional determiner everywhere let
+    # the recogniser drop "the" or hear it as an adjective ("go to blue kitchen")
+    accepts = _accepts(command_grammar(_small_lexicon(), grammars=("command",)))
+    for s in ("go to the kitchen", "go to the big kitchen", "follow luca", "follow me", "follow that person",
+              "bring the cup to luca", "bring it to the kitchen", "open the door"):
+        assert accepts(s), s
+    for s in ("go to kitchen", "go to blue kitchen", "follow the luca", "bring cup to the kitchen", "open door",
+              "follow these"):
+        assert not accepts(s), s
+
+
+def test_jsgf_rule_needing_one_of_several_roles():
+    # "take" is Bringing when it has a Goal or a Beneficiary: either one will do
+    accepts = _accepts(command_grammar(_small_lexicon(), grammars=("command",)))
+    for s in ("take the cup to the kitchen", "take luca the cup", "take the cup", "remember this"):
+        assert accepts(s), s

@@ -111,6 +111,20 @@ def test_add_word_errors(rec):
     assert rec.add_word("zorblat", "Z AO R B L AE T") == "Z AO R B L AE T"
 
 
+
+def test_decoder_settings_are_the_ones_given():
+    # pocketsphinx 5 reads the model's feat.params over the settings it is given (remove_noise, cmn...)
+    g = {"a": "#JSGF V1.0; grammar a; public <a> = yes | no;"}
+    r = Recognizer(g, remove_noise=False, cmn="live")
+    assert r._decoder.config["remove_noise"] is False and r._decoder.config["cmn"] == "live"
+    d = Recognizer(g)._decoder.config
+    assert d["remove_noise"] is True and d["cmn"] == "batch"
+    assert d["fsgusealtpron"] is False and abs(d["wip"] - 0.2) < 1e-9
+    r2 = Recognizer(g, alt_pronunciations=True, word_penalty=0.65)
+    assert r2._decoder.config["fsgusealtpron"] is True and abs(r2._decoder.config["wip"] - 0.65) < 1e-9
+    with pytest.raises(KnowbotError, match="word_penalty"):
+        Recognizer(g, word_penalty=0)
+
 @needs_espeak
 def test_pronounce_maps_espeak_to_arpabet():
     assert pronounce("kitchen") == "K IH CH AH N"
