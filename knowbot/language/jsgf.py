@@ -1,7 +1,7 @@
 """JSGF export of the grammars, for the speech recogniser (pocketsphinx's JSGF search).
 
 Each frame rule becomes a JSGF rule: its lexical units, then its roles in order (optional, except the
-first role it needs); a noun phrase is ``[determiner] [adjective] name [attachment]`` with the names of
+first role it needs); a noun phrase is ``determiner [adjective] noun`` or a proper name or pronoun, with the names of
 the classes the role accepts, taken from the lexicon (singular names), and one attached phrase at the end
 of the utterance ("the socket near the door"): pocketsphinx expands every rule reference, so the network
 stays small. The recogniser's text is then parsed by the text parser, which
