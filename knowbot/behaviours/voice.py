@@ -43,7 +43,7 @@ class VoiceChannel:
     """
 
     def __init__(self, agent: Any, *, out_dir: str | Path | None = None, user_voice: str = "en-us",
-                 robot_voice: str = "en-gb", play: bool = False, threshold: float = 0.5) -> None:
+                 robot_voice: str = "en-gb", play: bool = False, threshold: float = 0.4) -> None:
         from knowbot.language.speech import Recognizer, espeak_available
 
         if not espeak_available():
