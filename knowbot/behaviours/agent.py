@@ -170,6 +170,13 @@ class Agent:
         return None
 
     # ---- helpers for the actions ----------------------------------------------------------------------
+    def _parse_quietly(self, text: str, grammars: Any = ("command",)) -> list[Frame]:
+        """The frames of an utterance, [] for one the parser refuses (too long, not text)."""
+        try:
+            return self.parser.parse(text, grammars)
+        except KnowbotError:
+            return []
+
     def _description(self, frame: Frame) -> str | None:
         """The noun phrase a frame talks about (its goal, theme, category ...)."""
         for t in ("Goal", "Theme", "Description", "Category", "Sought_entity", "Phenomenon", "Cotheme", "Ground",
@@ -311,13 +318,15 @@ class Agent:
                 s = agent.state
                 now = self.ctx.now() if self.ctx else 0.0
                 self.t0 = now if self.t0 is None else self.t0
+                while s.inbox and not s.inbox[0].strip():  # silence: the robot goes on waiting for the dot
+                    s.inbox.pop(0)
                 s.signature = agent.perceive(self.purpose)
                 s.view = agent.view() if (s.signature is not None and agent.view is not None) else None
                 if s.signature is not None:
                     agent.say("*beep*")
                     # "here", "there it is": words that came with the pointing, not a command
                     if self.purpose != "memorize" and s.inbox:
-                        said = agent.parser.parse(s.inbox[0])
+                        said = agent._parse_quietly(s.inbox[0])
                         if not said or (self.purpose == "identify" and said[0].name == "Identify"):
                             s.inbox.pop(0)  # or the question asked again as the user points once more
                     return Status.FINISHED
@@ -325,7 +334,7 @@ class Agent:
                     # "this is the ..." said with no dot seen: the naming goes with the failed pointing (the
                     # robot says it cannot see the dot); anything else is a new command, handled next
                     grammars = active_grammars(self.ctx.contexts() if self.ctx else [])
-                    frames = agent.parser.parse(s.inbox[0], grammars) if self.purpose == "memorize" else []
+                    frames = agent._parse_quietly(s.inbox[0], grammars) if self.purpose == "memorize" else []
                     if frames and frames[0].name == "Being_in_category":
                         s.inbox.pop(0)
                     return Status.FINISHED
@@ -343,8 +352,10 @@ class Agent:
 
             def step(self) -> Status:
                 s = agent.state
+                while s.inbox and not s.inbox[0].strip():  # silence: the robot goes on following
+                    s.inbox.pop(0)
                 if s.inbox:  # anything said while following ends it; a new command is handled next
-                    frames = agent.parser.parse(s.inbox[0])
+                    frames = agent._parse_quietly(s.inbox[0])
                     if frames and frames[0].name == "Stop":
                         s.inbox.pop(0)
                     s.heard_stop = True
@@ -513,9 +524,14 @@ class Agent:
             s.memorize = _Failed(f"I cannot memorize it: {e.problem}")
 
     def _sized(self, sig: Any, words: str) -> Any:
-        """The signature completed by the typical size of the class the user named (its depth, mostly)."""
+        """The signature completed by the typical size of the class the user named (its depth, mostly):
+        the class of a label the user used, else of the words."""
         try:
-            size = self.kb.concept(self.kb.resolve_concept(words)).get("size")
+            try:
+                concept = self.kb.instance(words.strip().replace(" ", "_"))["concept"]
+            except KnowbotError:
+                concept = self.kb.resolve_concept(words)
+            size = self.kb.concept(concept).get("size")
         except KnowbotError:
             return sig
         if not size or len(size) != 3 or not hasattr(sig, "with_typical_size"):
@@ -529,7 +545,13 @@ class Agent:
     def _update(self) -> None:
         s = self.state
         label = s.grounding.entities[0]
-        sig = self._sized(s.signature, self.kb.instance(label)["concept"])
+        inst = self.kb.instance(label)
+        depth = (inst.get("props") or {}).get("depth")
+        sig = s.signature
+        if isinstance(depth, (int, float)) and depth > 0 and hasattr(sig, "with_depth"):
+            sig = sig.with_depth(float(depth))  # the depth it knows: the front face where it is seen now
+        else:
+            sig = self._sized(sig, inst["concept"])
         self.kb.update(label, x=sig.x, y=sig.y, theta=sig.theta)
 
     def _turn(self) -> None:

@@ -164,7 +164,9 @@ def simple_plans() -> list[PlanBuilder]:
     out.append(b)
 
     b = PlanBuilder("RecognizeObject")  # thesis Fig. 3.7: the class from the views of those memorized
-    b.goal(b.action("say_whatitis", b.action("match_gallery", b.init).output).output)
+    like, unlike = b.branch(b.action("match_gallery", b.init).output, ["Recognized", "(not Recognized)"])
+    b.goal(b.action("say_whatitis", like).output)  # "... it looks like a socket, like the socket."
+    b.goal(b.action("say_whatitis", unlike).output)  # "I do not know this object."
     out.append(b)
 
     b = PlanBuilder("StopRobot")

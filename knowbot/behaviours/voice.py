@@ -27,6 +27,7 @@ class Heard:
     replies: list[str]
     audio: str | None = None          # the user's recording
     reply_audio: list[str] | None = None  # the robot's answers, synthesised
+    hypothesis: str = ""      # the recogniser's best sentence, also when it was rejected
 
 
 class VoiceChannel:
@@ -84,17 +85,22 @@ class VoiceChannel:
     # ---- hearing and speaking ---------------------------------------------------------------------
     def hear(self, audio: Any, *, sample_rate: int | None = None) -> Heard:
         """Recognises one utterance (a WAV path, WAV bytes or samples) on the active grammars and passes
-        the text to the dialogue; a rejected utterance reaches it as silence (the robot says it did not
-        understand), never as a guess."""
+        the text to the dialogue. Rejected speech reaches it as :data:`UNINTELLIGIBLE` (the robot says it
+        did not understand), never as a guess; a recording without speech adds nothing: the robot goes on
+        with what it was doing (waiting for the dot, following)."""
         self._activate()
         r = self.recognizer.recognize(audio, sample_rate=sample_rate)
         text = "" if r.rejected else r.text
         reason = getattr(r, "reason", "") or ""
         silent = r.rejected and any(k in reason for k in ("no speech", "empty audio", "too short"))
-        # silence stays silence (the robot goes on listening); other rejected speech is not understood
-        replies = self.agent.hear(text if text else ("" if silent else UNINTELLIGIBLE))
+        if silent:
+            start = len(self.agent.said)
+            self.agent.run_until_waiting()
+            replies = self.agent.said[start:]
+        else:
+            replies = self.agent.hear(text if text else UNINTELLIGIBLE)
         h = Heard(text, float(r.confidence), bool(r.rejected), reason, list(replies),
-                  str(audio) if isinstance(audio, (str, Path)) else None)
+                  str(audio) if isinstance(audio, (str, Path)) else None, hypothesis=r.text or "")
         h.reply_audio = self.speak(replies)
         self.log.append(h)
         return h

@@ -40,10 +40,12 @@ def table_3_6(data: Path, out: Path | None, *, users: int = 10, commands: int = 
     import statistics
 
     prog = Progress("table-3.6", total=repeats, delay=0.5)
-    shares, reasons, first = [], Counter(), None
+    shares, reasons, first, given = [], Counter(), None, 0
     for k in range(repeats):
         rows, why = _table_3_6_once(users, commands, objects, seed + k)
-        shares.append(sum(r["correct"] for r in rows) / max(1, sum(r["correct"] + r["wrong"] for r in rows)))
+        n = sum(r["correct"] + r["wrong"] for r in rows)
+        given += n
+        shares.append(sum(r["correct"] for r in rows) / max(1, n))
         reasons.update(why)
         first = rows if first is None else first
         prog.step(f"repetition {k + 1}")
@@ -54,7 +56,7 @@ def table_3_6(data: Path, out: Path | None, *, users: int = 10, commands: int = 
         "table-3.6", "Table 3.6: commands grounded as the users meant",
         ["user", "vicinity (m)", "frame", "correct", "wrong"], rows,
         summary={"grounded as meant": mean, "sd over repetitions": sd, "first repetition": shares[0],
-                 "repetitions": repeats, "commands": repeats * users * commands, "thesis": 0.81,
+                 "repetitions": repeats, "commands": given, "thesis": 0.81,
                  "reasons for the misses": dict(reasons.most_common())},
         reference="thesis Table 3.6: 10 users x 10 commands, about 80 % correct",
         notes=["simulated users: each picks a target among 23 tagged office objects, a relation and a reference "

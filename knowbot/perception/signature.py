@@ -103,9 +103,15 @@ class InstanceSignature:
             d = max(self.depth, dmin) if fits_w else self.depth
         else:
             d = min(max(self.depth, dmin), (dmin + dmax) / 2)
-        if abs(d - self.depth) < 1e-9:
+        return self.with_depth(d)
+
+    def with_depth(self, depth: float) -> "InstanceSignature":
+        """The same object with depth D, its front face where it was seen: the centre moves along the
+        front's normal by half the change (the same signature when D does not change)."""
+        d = float(depth)
+        if not d >= 0 or abs(d - self.depth) < 1e-9:
             return self
-        shift = (d - self.depth) / 2  # the front face stays where it was seen
+        shift = (d - self.depth) / 2
         c, s = math.cos(self.theta), math.sin(self.theta)
         return dataclasses.replace(self, x=self.x - c * shift, y=self.y - s * shift, depth=d)
 

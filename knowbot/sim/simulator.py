@@ -432,7 +432,7 @@ def perceive_pointed(sim: Simulation, *, frames: int = 5, purpose: str = "memori
     towards_user = math.atan2(act.origin[1] - act.spot[1], act.origin[0] - act.spot[0])
     off = _wrap(math.atan2(y - act.spot[1], x - act.spot[0]) - towards_user)
     if d < 1.7 or d > 2.6 or abs(off) > math.pi / 6:
-        for k in range(12):
+        for k in range(5):  # on the user's bearing, then 15 and 30 degrees to each side (next to the user)
             a = towards_user + (k + 1) // 2 * (1 if k % 2 else -1) * math.pi / 12
             vx, vy = act.spot[0] + 2.1 * math.cos(a), act.spot[1] + 2.1 * math.sin(a)
             if sim.clearance(vx, vy) > sim.robot_radius + 0.05:

@@ -137,7 +137,7 @@ class Tour:
             self._step_aside(label, attempt)
         if answer is not None and any("keep" in x for x in r):
             r = r + self.say(answer)
-        elif answer is not None and note and self.result.turns:  # the conflict the tour meant did not arise
+        elif answer is not None and note and any("memorized" in x for x in r):  # the conflict meant did not arise
             self.result.turns[-1].note = "no conflict after all: the robot placed it in another cell"
         return r
 

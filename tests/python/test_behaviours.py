@@ -183,6 +183,7 @@ def test_follow_and_stop(office):
             sim.tick()
             a.run_until_waiting()
         assert math.hypot(sim.robot.pose[0] - 2.0, sim.robot.pose[1] - 8.6) < 2.0
+        assert a.hear("") == [] and sim.robot.following  # silence does not stop it
         assert a.hear("stop") == ["OK, I have stopped following you."]
         # the user walks out of view: the robot says it lost them
         a.hear("follow me")
@@ -277,3 +278,14 @@ def test_recognize_object_by_the_views_of_what_was_memorized(office):
         assert a.hear("what is this")[-1] == "I do not know this object."
     finally:
         kb.close()
+
+
+def test_silence_and_a_very_long_utterance_while_waiting_for_the_dot(learner):
+    agent = learner
+    assert agent.hear("memorize") == ["I am ready to memorize an object."]
+    assert agent.hear("") == []  # silence: still waiting for the dot
+    assert agent.contexts() == ["CCategorize"]
+    r = agent.hear("word " * 500)
+    assert not any(x.startswith("Something went wrong") for x in r)
+    assert r == ["I cannot see the laser dot. Please point at the object and try again.",
+                 "Sorry, I did not understand."]

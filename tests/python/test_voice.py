@@ -59,14 +59,30 @@ def test_the_grammar_follows_the_context_and_the_lexicon(voiced):
 
     agent = voiced.agent
     assert voiced.grammar_sets() == ["command"]
+    g0 = voiced._activate()
+    assert voiced._activate() == g0  # nothing changed: the same grammar
     agent.hear("memorize")  # the robot waits for the dot and the name: the categorise grammar is on
-    assert "categorize" in voiced.grammar_sets()
+    assert voiced.grammar_sets() == ["command", "categorize"]
     g1 = voiced._activate()
-    assert "this" in voiced.recognizer.grammar(g1)
-    before = agent.parser.lexicon.version
+    assert g1 != g0 and voiced.recognizer.accepts("it is a plant", g1)
+    assert not voiced.recognizer.accepts("it is a plant", g0)
     voiced.seen["now"] = Seen(15.0, 5.0)
     assert agent.hear("this is the plant")[-1] == "I have memorized a plant."
     assert voiced.grammar_sets() == ["command"]
-    assert agent.parser.lexicon.version > before  # the label joined the lexicon: a new grammar is built
-    g2 = voiced._activate()
-    assert g2 != g1 and voiced.recognizer.active == g2
+    assert voiced._activate() != g0  # the label joined the lexicon: the command grammar is built again
+    # a word the robot learns is in the next grammar (a label with digits is not: nobody says "plant1")
+    agent.parser.learn("ficus", concept="Plant")
+    g3 = voiced._activate()
+    assert voiced.recognizer.accepts("go to the ficus", g3) and not voiced.recognizer.accepts("go to the ficus", g0)
+    assert "plant1" not in voiced.recognizer.grammar(g3)
+
+
+def test_silence_leaves_the_robot_doing_what_it_did(voiced):
+    from robot_fakes import Seen
+
+    agent = voiced.agent
+    agent.hear("memorize")
+    h = voiced.hear(np.zeros(16000, np.int16))  # the user says nothing while pointing
+    assert h.rejected and h.replies == [] and agent.contexts() == ["CCategorize"]
+    voiced.seen["now"] = Seen(15.0, 5.0)
+    assert agent.hear("this is the plant")[-1] == "I have memorized a plant."
