@@ -141,7 +141,6 @@ class Tour:
             self.result.turns[-1].note = "no conflict after all: the robot placed it in another cell"
         return r
 
-
     def ask_pointing(self, label: str, text: str, note: str = "") -> list[str]:
         """The user points at ``label`` and asks (``what is this``); when the robot does not see the dot,
         the user steps aside and asks again (twice at most)."""
@@ -305,15 +304,6 @@ def own_word(concept: str) -> str:
     from knowbot.sim.users import OWN_WORDS
 
     return OWN_WORDS.get(concept, [concept.lower()])[0]
-
-
-def _room_of(sim: Any, concept: str, used: set[str]) -> str:
-    for o in sim.world.objects:
-        if o.concept == concept and o.label in used:
-            a = sim.area_of(o.x, o.y)
-            if a:
-                return a.replace("_", " ")
-    return "corridor"
 
 
 def _pictures(tour: Tour, out: Path) -> dict[str, str]:
