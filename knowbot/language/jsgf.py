@@ -17,7 +17,8 @@ from knowbot.language.lexicon import AREA, OBJECT, PERSON, STRUCTURE, Lexicon
 from knowbot.language.parse import ADJECTIVES, COLOURS, PRONOUNS
 
 _WORD = re.compile(r"^[a-z][a-z0-9'-]*$")
-# few determiners: synthetic "the" is easily heard as "that" when both are allowed everywhere
+# few determiners (no "these", "those", "some", ...): each one more lets the search swap short words;
+# "this" and "that" are determiners too ("take this cup"), and pronouns on their own ("take this")
 DETERMINERS = ("the", "a", "an", "my", "this", "that")
 NOT_SPOKEN = ("these", "those")
 """Pronouns of the text parser left out of the speech grammar's noun phrases: plural, as the grammar's

@@ -387,3 +387,14 @@ def test_cli_bad_input(tmp_path, capsys):
     assert "not a WAV file" in capsys.readouterr().err
     assert main(["listen", str(tmp_path / "x.wav"), "--jsgf", str(tmp_path / "none.jsgf")]) == 2
     assert main(["say"]) == 2
+
+
+@needs_espeak
+def test_a_feature_setting_changes_the_decoding():
+    """The setting reaches the front end (the front end is rebuilt), not only the decoder's config."""
+    g = {"a": "#JSGF V1.0; grammar a; public <a> = go to the kitchen | go to the office | go home;"}
+    audio = synthesize("go to the kitchen")
+    default = Recognizer(g).recognize(audio)
+    other = Recognizer(g, remove_noise=False).recognize(audio)
+    assert default.text == other.text == "go to the kitchen"
+    assert abs(default.scores["score"] - other.scores["score"]) > 0.1  # without the rebuild: identical

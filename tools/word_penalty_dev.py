@@ -1,0 +1,53 @@
+"""Word error rate of the speech grammar on the corpus's development commands (offsets 2 and 7 of every
+10 of knowbot/language/data/commands.yaml; table-3.5 speaks offsets 0 of every 5), with the shipped
+recogniser settings (WORD_PENALTY, no alternative pronunciations) and with pocketsphinx's defaults
+(word insertion probability 0.65, alternative pronunciations): the figures in WORD_PENALTY's docstring.
+
+    .venv/bin/python tools/word_penalty_dev.py
+"""
+from __future__ import annotations
+
+from knowbot.experiments.language import load_corpus
+from knowbot.experiments.speech import speech_run, wer
+from knowbot.language.grammar import active_grammars
+from knowbot.language.jsgf import to_jsgf
+from knowbot.language.lexicon import Lexicon
+from knowbot.language.parse import default_parser, tokenize
+from knowbot.language.speech import Recognizer
+
+
+def corpus_lexicon(commands: list[dict]) -> Lexicon:
+    """The parser's lexicon limited to the names made of the corpus's words (as table-3.5 does)."""
+    vocab = {w for c in commands for w in tokenize(c["text"])}
+    full, small = default_parser().lexicon, Lexicon()
+    for t, e in full.entries.items():
+        if all(w in vocab for w in t) and t not in full.plural_forms:
+            small.entries[t] = e
+            small.first[t[0]] = max(small.first.get(t[0], 0), len(t))
+    small.relations, small.proper = full.relations, set(full.proper)
+    return small
+
+
+def main() -> int:
+    commands = load_corpus()
+    lexicon = corpus_lexicon(commands)
+    dev = [c for i, c in enumerate(commands) if i % 10 in (2, 7)]
+    contexts = sorted({c["context"] for c in dev})
+    for label, kw in (("shipped", {}), ("pocketsphinx defaults", dict(word_penalty=0.65, alt_pronunciations=True))):
+        rec = Recognizer({ctx: to_jsgf(lexicon, active_grammars([ctx] if ctx != "command" else []), name=ctx)
+                          for ctx in contexts}, **kw)
+        for voice in ("en-us", "en-gb"):
+            refs, hyps = [], []
+            for ctx in contexts:
+                these = [c for c in dev if c["context"] == ctx]
+                rec.activate(ctx)
+                res = speech_run([c["text"] for c in these], "", voices=(voice,), noise_db=(None,), recognizer=rec,
+                                 progress=None)
+                refs += [" ".join(tokenize(c["text"])) for c in these]
+                hyps += [r[3] for r in res]
+            print(f"{len(dev)} development commands, {label}, {voice}: WER {wer(refs, hyps):.3f}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
