@@ -660,7 +660,8 @@ off on development commands of the corpus (``commands.yaml``, offsets 2 and 7 of
 experiment speaks offsets 0 of every 5): on espeak-ng speech the grammar search inserted short words
 ("look for the" heard as "look at the", "the cup at a keys"), and the dictionary's alternative
 pronunciations of function words ("the" as DH IY, "a" as EY) let it swap them. Word error rate on those
-development commands, en-us / en-gb: 0.18 / 0.42 with pocketsphinx's defaults, 0.17 / 0.33 with these."""
+52 development commands with the speech grammar as shipped, en-us / en-gb (``tools/word_penalty_dev.py``):
+0.254 / 0.492 with pocketsphinx's defaults, 0.152 / 0.406 with these."""
 
 
 def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
