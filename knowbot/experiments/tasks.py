@@ -86,9 +86,12 @@ def table_4_3(data: Path, out: Path | None, *, orderings: int = 1000, oracle_ord
     from knowbot.tasks import load_task_set
 
     sets = {"S_d": load_task_set("s_d"), "S_r": load_task_set("s_r")}
+    frag_sets = {"S_d": load_task_set("s_d_fragments"), "S_r": load_task_set("s_r_fragments")}
     n_oracle = min(orderings, 100) if oracle_orderings is None else oracle_orderings
-    prog = Progress("table-4.3", total=2 * (orderings + n_oracle), delay=0.5)
+    prog = Progress("table-4.3", total=2 * (2 * orderings + n_oracle), delay=0.5)
     res = {name: run_set(ts, orderings, seed, progress=prog, label=name) for name, ts in sets.items()}
+    frag = {name: run_set(ts, orderings, seed, progress=prog, label=f"{name} fragments")
+            for name, ts in frag_sets.items()}
     orc = {name: run_set(ts, n_oracle, seed, oracle=True, progress=prog, label=f"{name} oracle")
            if n_oracle else None for name, ts in sets.items()}
     d, r = res["S_d"], res["S_r"]
@@ -122,6 +125,19 @@ def table_4_3(data: Path, out: Path | None, *, orderings: int = 1000, oracle_ord
          "S_r": round(r["suggestions_right"], 1) if r["suggestions_right"] is not None else None,
          "S_r thesis": None},
     ]
+    fd, fr = frag["S_d"], frag["S_r"]
+    rows += [
+        {"measure": "Small-fragment sets: max. steps saved (%)", "S_d": round(fd["max"], 2), "S_d thesis": None,
+         "S_r": round(fr["max"], 2), "S_r thesis": None},
+        {"measure": "Small-fragment sets: avg. steps saved (%)", "S_d": _pm((fd["avg"], fd["std"])),
+         "S_d thesis": None, "S_r": _pm((fr["avg"], fr["std"])), "S_r thesis": None},
+        {"measure": "Small-fragment sets: part. / compl. autocompleted",
+         "S_d": f"{fd['partial'][0]:.2f} / {fd['complete'][0]:.2f}", "S_d thesis": None,
+         "S_r": f"{fr['partial'][0]:.2f} / {fr['complete'][0]:.2f}", "S_r thesis": None},
+        {"measure": "Small-fragment sets: proposals accepted / rejected",
+         "S_d": f"{fd['accepted'][0]:.2f} / {fd['rejected'][0]:.2f}", "S_d thesis": None,
+         "S_r": f"{fr['accepted'][0]:.2f} / {fr['rejected'][0]:.2f}", "S_r thesis": None},
+    ]
     if n_oracle:
         od, orr = orc["S_d"], orc["S_r"]
         rows.append({"measure": "Avg. steps saved, perfect proposer (%)", "S_d": _pm((od["avg"], od["std"])),
@@ -133,13 +149,17 @@ def table_4_3(data: Path, out: Path | None, *, orderings: int = 1000, oracle_ord
                "minimum length L": SETTINGS["min_length"], "τ": SETTINGS["tau"],
                "S_d avg steps saved (%)": round(d["avg"], 2), "S_r avg steps saved (%)": round(r["avg"], 2),
                "S_d target (avg >= 33.44 %)": "met" if d["avg"] >= td["avg"] else "missed",
-               "S_r target (avg >= 81.92 %)": "met" if r["avg"] >= tr["avg"] else "missed"}
+               "S_r target (avg >= 81.92 %)": "met" if r["avg"] >= tr["avg"] else "missed",
+               "small-fragment sets: S_d / S_r avg (%)": f"{fd['avg']:.2f} / {fr['avg']:.2f}"}
     result = ExperimentResult(
         "table-4.3", "Table 4.3: autocompletion while teaching the Baxter task sets (ours vs the thesis)",
         ["measure", "S_d", "S_d thesis", "S_r", "S_r thesis"], rows, summary,
         reference="thesis Table 4.3 and §4.2.3 (OPT_d <= 92, OPT_r <= 184, libraries of 21 and 45 GIGs)",
         notes=["S_d and S_r are ours (knowbot/tasks/data, written by tools/make_task_sets.py): the thesis's "
-               "Baxter tasks are not published; 15 tasks, 140 vertices (9.33 on average) like the thesis's",
+               "Baxter tasks are not published; 15 tasks, 140 vertices (9.33 on average, OPT 92 / 184) like the "
+               "thesis's; five of them lie whole inside one larger task each (as a user reuses what was taught)",
+               "small-fragment sets (s_d_fragments / s_r_fragments, the previous sets): 15 tasks of 140 vertices "
+               "that share only small fragments (a pick-and-place, a wave, a conditional pointing, letters)",
                "steps saved = n - the taught task's vertices (an accepted GIG of k vertices becomes one Reference: "
                "k - 1 saved) - the proposals rejected, as a share of OPT = sum(n - ceil(τ n)): the reading under "
                "which the thesis's own figures agree (README, Table 4.3)",

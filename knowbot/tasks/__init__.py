@@ -31,7 +31,8 @@ DATA = Path(__file__).resolve().parent / "data"
 
 
 def load_task_set(name: str, catalogue: Catalogue | None = None) -> list[InstructionGraph]:
-    """One of the shipped task sets: ``"s_d"`` (15 distinct Baxter tasks) or ``"s_r"`` (each twice)."""
+    """One of the shipped task sets: ``"s_d"`` (15 distinct Baxter tasks), ``"s_r"`` (each twice), or
+    ``"s_d_fragments"`` / ``"s_r_fragments"`` (tasks that share only small fragments)."""
     return load_tasks(DATA / f"{name}.json", catalogue if catalogue is not None else Catalogue.load())
 
 

@@ -102,7 +102,7 @@ def test_tasks_commands(run_cli, tmp_path) -> None:
     rc, out, _ = run_cli("tasks", "validate", s_d, "--json")
     assert rc == 0 and len(json.loads(out)["tasks"]) == 15
     rc, out, _ = run_cli("tasks", "tree", s_d, "--zaki", tmp_path / "f.txt")
-    assert rc == 0 and out.startswith("wave_hello: Do:display_message")
+    assert rc == 0 and out.startswith("wave_at_person: Do:display_message")
     rc, out, _ = run_cli("mine-trees", tmp_path / "f.txt", "--support", "3", "--induced")
     assert rc == 0 and " - " in out
     rc, out, _ = run_cli("tasks", "run", s_d, "--task", "place_if_free", "--landmarks", "3", "--json")
@@ -115,7 +115,7 @@ def test_tasks_commands(run_cli, tmp_path) -> None:
     assert rc == 0 and json.loads(out)["gigs"] == doc["patterns"] > 30
     rc, out, _ = run_cli("tasks", "render", tmp_path / "lib.json", "--gig", "GIG_1", "-o", tmp_path / "g.dot")
     assert rc == 0 and (tmp_path / "g.dot").read_text().startswith('digraph "GIG_1"')
-    rc, out, _ = run_cli("tasks", "render", s_d, "--task", "swap_blocks", "-o", tmp_path / "s.dot")
+    rc, out, _ = run_cli("tasks", "render", s_d, "--task", "stack_blocks", "-o", tmp_path / "s.dot")
     assert rc == 0 and "pick_up" in (tmp_path / "s.dot").read_text()
     bad = tmp_path / "bad.json"
     bad.write_text(json.dumps({"vertices": [{"id": 1, "type": "Do", "action": "wave", "params": {"arm": "up",
@@ -138,7 +138,7 @@ def test_table_4_3_experiment_runs_with_a_few_orderings(tmp_path) -> None:
     assert rows["Max. steps saved (%)"]["S_r"] >= avg_r
     assert rows["Compl. autocompleted (tasks)"]["S_d"] == "0.00 ± 0.00"  # no task is taught twice in S_d
     assert 5 <= float(rows["Compl. autocompleted (tasks)"]["S_r"].split(" ± ")[0]) <= 15
-    assert rows["OPT bound (steps)"]["S_d"] == 91 and rows["OPT bound (steps)"]["S_r"] == 182
+    assert rows["OPT bound (steps)"]["S_d"] == 92 and rows["OPT bound (steps)"]["S_r"] == 184
     assert rows["Library size (GIGs)"]["S_r"] >= rows["Library size (GIGs)"]["S_d"] > 15
     perfect = float(rows["Avg. steps saved, perfect proposer (%)"]["S_d"].split(" ± ")[0])
     assert perfect > avg_d

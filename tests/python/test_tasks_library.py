@@ -276,3 +276,22 @@ def test_teaching_with_autocompletion_gives_back_the_tasks(cat) -> None:
     assert sum(o.complete for o in out) >= 8 and all(o.steps <= o.vertices + o.rejected for o in out)
     assert sum(o.accepted for o in out) > sum(o.complete for o in out)
     assert len(lib.tasks_) == 30 and to_tree(lib.tasks_[0]).text() == to_tree(tasks[-1]).text()
+
+
+def test_a_task_taught_before_is_proposed_inside_a_larger_one(cat) -> None:
+    s_d = {t.name: t for t in load_task_set("s_d", cat)}
+    for base, larger, times in (("place_block", "stack_blocks", 2), ("wave_at_person", "wave_both_arms", 1),
+                                ("point_at_landmark", "point_two_landmarks", 1), ("hand_over", "give_and_wave", 1)):
+        lib = TaskLibrary(cat)
+        ac = Autocompleter(lib, tau=0.3, random_state=0)
+        teach(s_d[base], lib, ac)
+        out = teach(s_d[larger], lib, ac)
+        n = len(s_d[base])
+        assert out.accepted == times and not out.complete  # the base, whole, once per copy: partial
+        assert out.length_saved == times * (n - 1) - out.rejected
+
+
+def test_the_small_fragment_sets_are_shipped_too(cat) -> None:
+    frag = load_task_set("s_d_fragments", cat)
+    assert len(frag) == 15 and sum(len(t) for t in frag) == 140
+    assert len(load_task_set("s_r_fragments", cat)) == 30
