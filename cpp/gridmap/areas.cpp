@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <tuple>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 
 namespace knowbot {
@@ -138,8 +140,11 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
         seq[k] = occ ? 'O' : on == static_cast<int>(CellState::Free) ? 'F' : 'X';
       }
       // A run of wall pixels supports an opening when it is a wall piece along the line (at least
-      // min_wall_piece long) or a wall that ends on the line (occupied on one side of it only): a wall the
-      // line merely crosses (a perpendicular or slanted one, going on both sides) does not.
+      // min_wall_piece long) or a wall that ends on the line: beyond the band it goes on at least
+      // min_wall_piece on one side and less than half that on the other (the far face of the wall the
+      // line runs along). A wall the line merely crosses (a perpendicular or slanted one, going on both
+      // sides) does not. Both lengths are min_wall_piece's, so the probe is metric.
+      const int reach = std::max(1, static_cast<int>(std::ceil(p.min_wall_piece)));
       std::vector<uint8_t> support(n, 0);
       for (int a = 0; a < n;) {
         if (seq[a] != 'O') { ++a; continue; }
@@ -147,15 +152,22 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
         while (b < n && seq[b] == 'O') ++b;
         bool ok = b - a >= p.min_wall_piece;
         if (!ok) {
-          bool side[2] = {false, false};
-          for (int k = a; k < b; ++k)
-            for (int sd = 0; sd < 2; ++sd)
-              for (int d = band + 1; d <= band + 3; ++d) {
+          // How far the wall goes on each side: the first distance beyond the band with no wall pixel
+          // across the run (widened by one step each way, for slanted ends).
+          int ext[2] = {0, 0};
+          for (int sd = 0; sd < 2; ++sd)
+            for (int d = band + 1; d <= band + reach; ++d) {
+              bool any = false;
+              for (int k = std::max(0, a - 1); k < std::min(n, b + 1) && !any; ++k) {
                 double cc, rr;
                 point(t0 + k + 0.5, (sd ? -1 : 1) * d, cc, rr);
-                side[sd] = side[sd] || state(cc, rr) == static_cast<int>(CellState::Occupied);
+                any = state(cc, rr) == static_cast<int>(CellState::Occupied);
               }
-          ok = side[0] != side[1];
+              if (!any) break;
+              ext[sd] = d - band;
+            }
+          const int lo = std::min(ext[0], ext[1]), hi = std::max(ext[0], ext[1]);
+          ok = hi >= reach && 2 * lo < reach;
         }
         for (int k = a; k < b; ++k) support[k] = ok;
         a = b;
@@ -344,48 +356,100 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
     if (!compartments) {
       flood.run(seeds, qmax);
     } else {
-      // Each tag floods its own compartment: the wall openings are closed.
+      // Regions: free space with the wall openings closed (compartments), split further where a door-like
+      // bottleneck separates two maxima of the distance (the automatic markers' rule); each tag's marker
+      // seeds the region it is in. Then the regions are merged along their widest connections first (a
+      // passage's width is the distance at its saddle; an opening's, the largest distance on it), never
+      // two tags into one area: each untagged region joins the tag it reaches through the widest
+      // bottleneck (a watershed on the graph of regions, seeded by the tags), so a corridor piece cut off
+      // by a line of aligned walls goes back to the corridor across that line, not to a room through its
+      // door. Regions that reach no tag stay areas of their own.
       std::vector<uint8_t> closed(N);
       for (size_t i = 0; i < N; ++i) closed[i] = allow[i] && !res.opening[i];
       for (int s : seeds)
         if (res.opening[s]) closed[s] = 1;  // a marker on an opening still floods
+      const int ntag_labels = static_cast<int>(tag_of_label.size());
+      for (int s : persistentPeaks(W, H, q, closed, qmax, p)) {
+        if (res.labels[s] != 0) continue;  // on a tag's marker
+        res.labels[s] = static_cast<int32_t>(tag_of_label.size());
+        tag_of_label.push_back(-1);
+        seeds.push_back(s);
+      }
       Flood f1{W, H, q, closed, res.labels};
       f1.run(seeds, qmax);
-      // What no tag reached, one 4-connected piece at a time (openings open between untagged pieces), joins
-      // the tagged area it touches along the most pixels; pieces touching none get automatic markers below.
-      std::vector<int32_t> piece(N, 0);
-      std::vector<int> stack;
-      int npieces = 0;
-      for (size_t i0 = 0; i0 < N; ++i0) {
-        if (!allow[i0] || res.labels[i0] != 0 || piece[i0] != 0) continue;
-        const int id = ++npieces;
-        std::vector<int> members;
-        std::map<int, long long> touch;
-        stack.assign(1, static_cast<int>(i0));
-        piece[i0] = id;
-        while (!stack.empty()) {
-          const int x = stack.back();
-          stack.pop_back();
-          members.push_back(x);
-          const int cx = x % W, rx = x / W;
-          const int nb[4] = {cx > 0 ? x - 1 : -1, cx + 1 < W ? x + 1 : -1, rx > 0 ? x - W : -1, rx + 1 < H ? x + W : -1};
-          for (int nn : nb) {
-            if (nn < 0 || !allow[nn]) continue;
-            if (res.labels[nn] != 0) {
-              touch[res.labels[nn]]++;
-            } else if (piece[nn] == 0) {
-              piece[nn] = id;
-              stack.push_back(nn);
-            }
+      const int nl = static_cast<int>(tag_of_label.size());
+      // Edges: (width, a, b). Within free space, the saddle of the border; across an opening, its top.
+      std::map<std::pair<int, int>, int> edge;
+      auto add = [&](int a, int b, int w) {
+        if (a == b || a == 0 || b == 0) return;
+        const auto key = std::minmax(a, b);
+        auto it = edge.find(key);
+        if (it == edge.end()) edge.emplace(key, w);
+        else it->second = std::max(it->second, w);
+      };
+      cv::Mat omask(H, W, CV_8UC1, cv::Scalar(0)), ocomp;
+      for (size_t i = 0; i < N; ++i) omask.data[i] = allow[i] && res.labels[i] == 0;
+      const int no = cv::connectedComponents(omask, ocomp, 8, CV_32S);
+      const int* K = ocomp.ptr<int>(0);
+      std::vector<int> otop(no, 0);
+      std::vector<std::vector<int>> otouch(no);
+      for (size_t i = 0; i < N; ++i)
+        if (K[i]) otop[K[i]] = std::max(otop[K[i]], q[i]);
+      for (int r = 0; r < H; ++r)
+        for (int c = 0; c < W; ++c) {
+          const int i = r * W + c;
+          if (!allow[i]) continue;
+          const int a = res.labels[i];
+          const int nb[2] = {c + 1 < W ? i + 1 : -1, r + 1 < H ? i + W : -1};
+          for (int n : nb) {
+            if (n < 0 || !allow[n]) continue;
+            const int b = res.labels[n];
+            if (a && b) add(a, b, std::min(q[i], q[n]));
+            else if (a && K[n]) otouch[K[n]].push_back(a);
+            else if (b && K[i]) otouch[K[i]].push_back(b);
           }
         }
-        int best = 0;
-        long long best_n = 0;
-        for (const auto& kv : touch)
-          if (kv.second > best_n) { best = kv.first; best_n = kv.second; }
-        if (best)
-          for (int x : members) res.labels[x] = best;
+      for (int k = 1; k < no; ++k) {
+        std::vector<int>& t = otouch[k];
+        std::sort(t.begin(), t.end());
+        t.erase(std::unique(t.begin(), t.end()), t.end());
+        for (size_t x = 0; x < t.size(); ++x)
+          for (size_t y = x + 1; y < t.size(); ++y) add(t[x], t[y], otop[k]);
       }
+      std::vector<std::tuple<int, int, int>> order;
+      order.reserve(edge.size());
+      for (const auto& kv : edge) order.emplace_back(kv.second, kv.first.first, kv.first.second);
+      std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+        return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;
+      });
+      std::vector<int> parent(nl), owner(nl, 0);  // owner: the tag label of a root's group, 0 none
+      std::iota(parent.begin(), parent.end(), 0);
+      for (int a = 1; a < ntag_labels; ++a) owner[a] = a;
+      for (const auto& e : order) {
+        const int ra = findRoot(parent, std::get<1>(e)), rb = findRoot(parent, std::get<2>(e));
+        if (ra == rb || (owner[ra] && owner[rb])) continue;
+        parent[rb] = ra;
+        owner[ra] = owner[ra] ? owner[ra] : owner[rb];
+      }
+      std::vector<int32_t> to(nl, 0);
+      for (int a = 1; a < nl; ++a) {
+        const int o = owner[findRoot(parent, a)];
+        to[a] = o ? o : a;
+      }
+      for (size_t i = 0; i < N; ++i) res.labels[i] = to[res.labels[i]];
+      // The openings' own pixels go to the areas beside them (widest path from their sides).
+      std::vector<int> edge_seeds;
+      for (size_t i = 0; i < N; ++i) {
+        if (!K[i]) continue;
+        const int c = static_cast<int>(i % W), r = static_cast<int>(i / W), ii = static_cast<int>(i);
+        const int nb[4] = {c > 0 ? ii - 1 : -1, c + 1 < W ? ii + 1 : -1, r > 0 ? ii - W : -1, r + 1 < H ? ii + W : -1};
+        for (int n : nb)
+          if (n >= 0 && res.labels[n] != 0) edge_seeds.push_back(n);
+      }
+      std::sort(edge_seeds.begin(), edge_seeds.end());
+      edge_seeds.erase(std::unique(edge_seeds.begin(), edge_seeds.end()), edge_seeds.end());
+      Flood f2{W, H, q, allow, res.labels};
+      f2.run(edge_seeds, qmax);
     }
   }
   // Automatic markers on whatever the tags did not reach (everything in automatic mode).
