@@ -14,6 +14,7 @@ namespace gridmap {
 namespace {
 
 constexpr int kQuant = 4;  // distance quantisation: levels per pixel
+constexpr double kPi = 3.14159265358979323846;
 
 struct Flood {
   int W, H;
@@ -172,11 +173,35 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
         for (int k = a; k < b; ++k) support[k] = ok;
         a = b;
       }
+      // A gap [k, e) that is the cross-section of a passage (a line across a corridor, between aligned
+      // walls) divides no space: on both sides, half and one length of the gap away from the line, the free
+      // run parallel to it is no longer than the gap (the passage's walls go on along it). A door or the
+      // mouth of a room opens onto space wider than itself on at least one side.
+      auto crossSection = [&](int k, int e) {
+        const int len = e - k;
+        const double tm = t0 + 0.5 * (k + e);
+        const int limit = len + 2 * band + 2 + len / 4;
+        for (int sd : {1, -1})
+          for (double f : {0.5, 1.0}) {
+            const double off = sd * (band + std::max(1.0, f * len));
+            double cc, rr;
+            point(tm, off, cc, rr);
+            if (state(cc, rr) != static_cast<int>(CellState::Free)) continue;
+            int run = 1;
+            for (int dir : {1, -1})
+              for (int s2 = 1; s2 <= limit && run <= limit; ++s2, ++run) {
+                point(tm + dir * s2, off, cc, rr);
+                if (state(cc, rr) != static_cast<int>(CellState::Free)) break;
+              }
+            if (run > limit) return false;
+          }
+        return true;
+      };
       for (int k = 0; k < n;) {
         if (seq[k] != 'F') { ++k; continue; }
         int e = k;
         while (e < n && seq[e] == 'F') ++e;
-        if (k > 0 && e < n && support[k - 1] && support[e] && e - k <= p.max_opening) {
+        if (k > 0 && e < n && support[k - 1] && support[e] && e - k <= p.max_opening && !crossSection(k, e)) {
           double c0, r0, c1, r1, ca, ra, cb, rb;
           point(t0 + k - 0.5, 0.0, c0, r0);
           point(t0 + e + 0.5, 0.0, c1, r1);
@@ -262,6 +287,7 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
     throw GridMapError("areas: min_area, min_width and speck_area must be >= 0");
   if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
   if (!(p.room_wall_fraction >= 0 && p.room_wall_fraction <= 1)) throw GridMapError("areas: room_wall_fraction must be in [0, 1]");
+  if (!(p.passage_side_weight > 0 && p.passage_side_weight <= 1)) throw GridMapError("areas: passage_side_weight must be in (0, 1]");
   if (!(p.max_opening >= 0) || !(p.opening_band >= 0) || !(p.min_wall_piece >= 0))
     throw GridMapError("areas: max_opening, opening_band and min_wall_piece must be >= 0");
   const int W = grid.frame.width, H = grid.frame.height;
@@ -378,59 +404,123 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
       Flood f1{W, H, q, closed, res.labels};
       f1.run(seeds, qmax);
       const int nl = static_cast<int>(tag_of_label.size());
-      // Edges: (width, a, b). Within free space, the saddle of the border; across an opening, its top.
-      std::map<std::pair<int, int>, int> edge;
-      auto add = [&](int a, int b, int w) {
-        if (a == b || a == 0 || b == 0) return;
-        const auto key = std::minmax(a, b);
-        auto it = edge.find(key);
-        if (it == edge.end()) edge.emplace(key, w);
-        else it->second = std::max(it->second, w);
+      // Edges between regions: the widest point of their border (within free space, the saddle: the lower
+      // distance of two neighbouring pixels; across an opening, the distance on the opening's pixels that
+      // touch both, 8-neighbours, so two openings that meet at a wall corner do not lend one's width to
+      // the other) and the border's shape (moments of its pixels).
+      struct Moments {
+        double n = 0, x = 0, y = 0, xx = 0, xy = 0, yy = 0;
+        void add(double px, double py) { n += 1, x += px, y += py, xx += px * px, xy += px * py, yy += py * py; }
+        void add(const Moments& o) { n += o.n, x += o.x, y += o.y, xx += o.xx, xy += o.xy, yy += o.yy; }
+        /** Principal direction (radians) and elongation (major / minor variance). */
+        void axis(double& angle, double& elong) const {
+          const double mx = x / n, my = y / n;
+          const double a = xx / n - mx * mx, b = xy / n - mx * my, c = yy / n - my * my;
+          angle = 0.5 * std::atan2(2 * b, a - c);
+          const double tr = a + c, det = a * c - b * b, disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+          const double l1 = tr / 2 + disc, l2 = std::max(1e-9, tr / 2 - disc);
+          elong = l1 / l2;
+        }
       };
-      cv::Mat omask(H, W, CV_8UC1, cv::Scalar(0)), ocomp;
-      for (size_t i = 0; i < N; ++i) omask.data[i] = allow[i] && res.labels[i] == 0;
-      const int no = cv::connectedComponents(omask, ocomp, 8, CV_32S);
-      const int* K = ocomp.ptr<int>(0);
-      std::vector<int> otop(no, 0);
-      std::vector<std::vector<int>> otouch(no);
-      for (size_t i = 0; i < N; ++i)
-        if (K[i]) otop[K[i]] = std::max(otop[K[i]], q[i]);
+      struct Edge {
+        int width = 0;
+        Moments border;
+      };
+      std::map<std::pair<int, int>, Edge> edge;
+      auto add = [&](int a, int b, int w, int pix) {
+        if (a == b || a == 0 || b == 0) return;
+        Edge& e = edge[std::minmax(a, b)];
+        e.width = std::max(e.width, w);
+        e.border.add(pix % W, pix / W);
+      };
+      std::vector<Moments> shape(nl);
+      std::vector<int> rpeak(nl, 0);
+      std::vector<uint8_t> gap(N, 0);  // free pixels no flood reached: the openings
       for (int r = 0; r < H; ++r)
         for (int c = 0; c < W; ++c) {
           const int i = r * W + c;
           if (!allow[i]) continue;
           const int a = res.labels[i];
-          const int nb[2] = {c + 1 < W ? i + 1 : -1, r + 1 < H ? i + W : -1};
-          for (int n : nb) {
-            if (n < 0 || !allow[n]) continue;
-            const int b = res.labels[n];
-            if (a && b) add(a, b, std::min(q[i], q[n]));
-            else if (a && K[n]) otouch[K[n]].push_back(a);
-            else if (b && K[i]) otouch[K[i]].push_back(b);
+          if (!a) {
+            gap[i] = 1;
+            int seen[8], ns = 0;
+            for (int dr = -1; dr <= 1; ++dr)
+              for (int dc = -1; dc <= 1; ++dc) {
+                const int cc = c + dc, rr = r + dr;
+                if ((dr == 0 && dc == 0) || cc < 0 || rr < 0 || cc >= W || rr >= H) continue;
+                const int b = res.labels[rr * W + cc];
+                if (b && std::find(seen, seen + ns, b) == seen + ns) seen[ns++] = b;
+              }
+            for (int x = 0; x < ns; ++x)
+              for (int y = x + 1; y < ns; ++y) add(seen[x], seen[y], q[i], i);
+            continue;
           }
+          shape[a].add(c, r);
+          rpeak[a] = std::max(rpeak[a], q[i]);
+          const int nb[2] = {c + 1 < W ? i + 1 : -1, r + 1 < H ? i + W : -1};
+          for (int n : nb)
+            if (n >= 0 && allow[n] && res.labels[n]) add(a, res.labels[n], std::min(q[i], q[n]), i);
         }
-      for (int k = 1; k < no; ++k) {
-        std::vector<int>& t = otouch[k];
-        std::sort(t.begin(), t.end());
-        t.erase(std::unique(t.begin(), t.end()), t.end());
-        for (size_t x = 0; x < t.size(); ++x)
-          for (size_t y = x + 1; y < t.size(); ++y) add(t[x], t[y], otop[k]);
-      }
-      std::vector<std::tuple<int, int, int>> order;
-      order.reserve(edge.size());
-      for (const auto& kv : edge) order.emplace_back(kv.second, kv.first.first, kv.first.second);
-      std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
-        return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;
-      });
+      // How open an edge is: its width against the wider region's (a passage can be no wider than the
+      // narrower region it joins), so 1 is no bottleneck at all and door_ratio or less is a door.
+      auto ratio = [&](int w, int pa, int pb) {
+        return static_cast<double>(std::min({w, pa, pb})) / std::max(1, std::max(pa, pb));
+      };
       std::vector<int> parent(nl), owner(nl, 0);  // owner: the tag label of a root's group, 0 none
       std::iota(parent.begin(), parent.end(), 0);
       for (int a = 1; a < ntag_labels; ++a) owner[a] = a;
+      // 1. Untagged regions that meet without a door are one piece of space (a corridor cut by lines of
+      //    aligned walls, the bumps of a room).
+      for (const auto& kv : edge) {
+        const int a = kv.first.first, b = kv.first.second;
+        if (owner[a] || owner[b] || ratio(kv.second.width, rpeak[a], rpeak[b]) <= p.door_ratio) continue;
+        parent[findRoot(parent, b)] = findRoot(parent, a);
+      }
+      // 2. The pieces, as wholes, join along their most open connections first (a watershed on the graph
+      //    of pieces seeded by the tags; never two tags into one area). A passage goes on through its ends:
+      //    an elongated untagged piece's connections along its sides (the mouths of the rooms beside a
+      //    corridor) count passage_side_weight of their openness.
+      std::vector<Moments> gshape(nl);
+      std::vector<int> gpeak(nl, 0);
+      for (int a = 1; a < nl; ++a) {
+        const int g = findRoot(parent, a);
+        gshape[g].add(shape[a]);
+        gpeak[g] = std::max(gpeak[g], rpeak[a]);
+      }
+      std::map<std::pair<int, int>, Edge> gedge;
+      for (const auto& kv : edge) {
+        const int ga = findRoot(parent, kv.first.first), gb = findRoot(parent, kv.first.second);
+        if (ga == gb) continue;
+        Edge& e = gedge[std::minmax(ga, gb)];
+        e.width = std::max(e.width, kv.second.width);
+        e.border.add(kv.second.border);
+      }
+      auto along_side = [&](int g, const Moments& border) {
+        if (owner[g] || gshape[g].n < 2 || border.n < 2) return false;
+        double ga, ge, ba, be;
+        gshape[g].axis(ga, ge);
+        border.axis(ba, be);
+        double d = std::fabs(std::remainder(ga - ba, kPi));
+        return ge >= 4.0 && d < kPi / 4;  // elongated (2:1) and the border runs along its length
+      };
+      std::vector<std::tuple<double, int, int>> order;
+      order.reserve(gedge.size());
+      for (const auto& kv : gedge) {
+        const int a = kv.first.first, b = kv.first.second;
+        double s = ratio(kv.second.width, gpeak[a], gpeak[b]);
+        if (along_side(a, kv.second.border) || along_side(b, kv.second.border)) s *= p.passage_side_weight;
+        order.emplace_back(s, a, b);
+      }
+      std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+        return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;
+      });
       for (const auto& e : order) {
         const int ra = findRoot(parent, std::get<1>(e)), rb = findRoot(parent, std::get<2>(e));
         if (ra == rb || (owner[ra] && owner[rb])) continue;
         parent[rb] = ra;
         owner[ra] = owner[ra] ? owner[ra] : owner[rb];
       }
+      // Pieces that reach no tag stay areas of their own.
       std::vector<int32_t> to(nl, 0);
       for (int a = 1; a < nl; ++a) {
         const int o = owner[findRoot(parent, a)];
@@ -440,7 +530,7 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
       // The openings' own pixels go to the areas beside them (widest path from their sides).
       std::vector<int> edge_seeds;
       for (size_t i = 0; i < N; ++i) {
-        if (!K[i]) continue;
+        if (!gap[i]) continue;
         const int c = static_cast<int>(i % W), r = static_cast<int>(i / W), ii = static_cast<int>(i);
         const int nb[4] = {c > 0 ? ii - 1 : -1, c + 1 < W ? ii + 1 : -1, r > 0 ? ii - W : -1, r + 1 < H ? ii + W : -1};
         for (int n : nb)

@@ -39,6 +39,9 @@ struct AreaParams {
   double room_wall_fraction = 0.65; ///< a compartment is a room when at least this fraction of its border is
                                     ///< wall (the rest: openings); an opening with no room on either side
                                     ///< opens, [0, 1]
+  double passage_side_weight = 0.5; ///< with room tags: an elongated untagged piece (a corridor) joins through its
+                                    ///< ends rather than its sides; its side connections count this much of their
+                                    ///< openness, (0, 1]
 };
 
 /** \brief One area. */

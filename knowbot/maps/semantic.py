@@ -44,6 +44,9 @@ class MapParams:
         support an opening only where a wall ends on the line (not where the line crosses a wall).
     room_wall_fraction: with every opening closed, a compartment whose border is at least this fraction
         wall is a room; openings with no room on either side (lines across corridors) are not kept.
+    passage_side_weight: with room tags, an elongated piece no tag reached (a corridor) joins a neighbour
+        through its ends rather than its sides: a connection along its side counts this fraction of its
+        openness (0 < w <= 1; 1: sides count as much as ends).
     """
     scales: tuple[int, ...] = (1, 2, 4)
     theta_step_deg: float = 0.5
@@ -62,6 +65,7 @@ class MapParams:
     opening_band: float = 0.05
     min_wall_piece: float = 0.4
     room_wall_fraction: float = 0.65
+    passage_side_weight: float = 0.5
     entrance_offset: float = 0.6
     unknown_tolerance: int = 3
 
@@ -86,6 +90,7 @@ class MapParams:
             "areas.opening_band": self.opening_band / r,
             "areas.min_wall_piece": self.min_wall_piece / r,
             "areas.room_wall_fraction": float(self.room_wall_fraction),
+            "areas.passage_side_weight": float(self.passage_side_weight),
             "graph.entrance_offset": max(1.0, self.entrance_offset / r),
             "graph.door_search": max(2.0, self.entrance_offset / r),
         }
