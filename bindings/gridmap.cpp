@@ -72,7 +72,6 @@ void applyParams(BuildParams& p, const py::dict& d) {
       {"areas.max_opening", [&](const py::handle& v) { p.areas.max_opening = v.cast<double>(); }},
       {"areas.opening_band", [&](const py::handle& v) { p.areas.opening_band = v.cast<double>(); }},
       {"areas.min_wall_piece", [&](const py::handle& v) { p.areas.min_wall_piece = v.cast<double>(); }},
-      {"areas.room_wall_fraction", [&](const py::handle& v) { p.areas.room_wall_fraction = v.cast<double>(); }},
       {"areas.passage_side_weight", [&](const py::handle& v) { p.areas.passage_side_weight = v.cast<double>(); }},
       {"graph.entrance_offset", [&](const py::handle& v) { p.graph.entrance_offset = v.cast<double>(); }},
       {"graph.door_search", [&](const py::handle& v) { p.graph.door_search = v.cast<double>(); }},

@@ -173,35 +173,11 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
         for (int k = a; k < b; ++k) support[k] = ok;
         a = b;
       }
-      // A gap [k, e) that is the cross-section of a passage (a line across a corridor, between aligned
-      // walls) divides no space: on both sides, half and one length of the gap away from the line, the free
-      // run parallel to it is no longer than the gap (the passage's walls go on along it). A door or the
-      // mouth of a room opens onto space wider than itself on at least one side.
-      auto crossSection = [&](int k, int e) {
-        const int len = e - k;
-        const double tm = t0 + 0.5 * (k + e);
-        const int limit = len + 2 * band + 2 + len / 4;
-        for (int sd : {1, -1})
-          for (double f : {0.5, 1.0}) {
-            const double off = sd * (band + std::max(1.0, f * len));
-            double cc, rr;
-            point(tm, off, cc, rr);
-            if (state(cc, rr) != static_cast<int>(CellState::Free)) continue;
-            int run = 1;
-            for (int dir : {1, -1})
-              for (int s2 = 1; s2 <= limit && run <= limit; ++s2, ++run) {
-                point(tm + dir * s2, off, cc, rr);
-                if (state(cc, rr) != static_cast<int>(CellState::Free)) break;
-              }
-            if (run > limit) return false;
-          }
-        return true;
-      };
       for (int k = 0; k < n;) {
         if (seq[k] != 'F') { ++k; continue; }
         int e = k;
         while (e < n && seq[e] == 'F') ++e;
-        if (k > 0 && e < n && support[k - 1] && support[e] && e - k <= p.max_opening && !crossSection(k, e)) {
+        if (k > 0 && e < n && support[k - 1] && support[e] && e - k <= p.max_opening) {
           double c0, r0, c1, r1, ca, ra, cb, rb;
           point(t0 + k - 0.5, 0.0, c0, r0);
           point(t0 + e + 0.5, 0.0, c1, r1);
@@ -217,65 +193,8 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
     }
   }
   const size_t N = static_cast<size_t>(W) * H;
-  const uint8_t kFree = static_cast<uint8_t>(CellState::Free), kOcc = static_cast<uint8_t>(CellState::Occupied);
-  cv::Mat open(H, W, CV_8UC1, cv::Scalar(0)), rest(H, W, CV_8UC1, cv::Scalar(0));
-  for (size_t i = 0; i < N; ++i) {
-    open.data[i] = mask.data[i] && grid.data[i] == kFree;
-    rest.data[i] = !mask.data[i] && grid.data[i] == kFree;
-  }
   std::vector<uint8_t> out(N, 0);
-  if (cv::countNonZero(open) == 0) return out;
-  // Keep only the openings of rooms. The compartments (free space with every opening closed) whose
-  // border is mostly wall are rooms; an opening with no room on either side (a line that crosses a corridor
-  // between aligned walls) opens, joining its sides; repeat until every opening left closes a room.
-  cv::Mat comp, ocomp;
-  const int nc = cv::connectedComponents(rest, comp, 4, CV_32S);
-  const int no = cv::connectedComponents(open, ocomp, 8, CV_32S);
-  const int* C = comp.ptr<int>(0);
-  const int* K = ocomp.ptr<int>(0);
-  std::vector<long long> wall(nc, 0);
-  std::vector<std::map<int, long long>> edges(no);  // opening -> compartment -> 4-neighbour contacts
-  for (int r = 0; r < H; ++r)
-    for (int c = 0; c < W; ++c) {
-      const size_t i = static_cast<size_t>(r) * W + c;
-      if (!C[i]) continue;
-      const int nb[4] = {c > 0 ? static_cast<int>(i) - 1 : -1, c + 1 < W ? static_cast<int>(i) + 1 : -1,
-                         r > 0 ? static_cast<int>(i) - W : -1, r + 1 < H ? static_cast<int>(i) + W : -1};
-      for (int n : nb) {
-        if (n < 0) continue;
-        if (grid.data[n] == kOcc) ++wall[C[i]];
-        else if (K[n]) edges[K[n]][C[i]]++;
-      }
-    }
-  std::vector<int> parent(nc);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<uint8_t> kept(no, 1);
-  kept[0] = 0;
-  for (int iter = 0; iter < 20; ++iter) {
-    std::vector<long long> w(nc, 0), o(nc, 0);
-    for (int k = 1; k < nc; ++k) w[findRoot(parent, k)] += wall[k];
-    for (int k = 1; k < no; ++k)
-      if (kept[k])
-        for (const auto& kv : edges[k]) o[findRoot(parent, kv.first)] += kv.second;
-    auto room = [&](int rt) { return static_cast<double>(w[rt]) >= p.room_wall_fraction * static_cast<double>(w[rt] + o[rt]); };
-    bool changed = false;
-    for (int k = 1; k < no; ++k) {
-      if (!kept[k]) continue;
-      std::vector<int> roots;
-      bool any_room = false;
-      for (const auto& kv : edges[k]) {
-        const int rt = findRoot(parent, kv.first);
-        if (std::find(roots.begin(), roots.end(), rt) == roots.end()) roots.push_back(rt);
-        any_room = any_room || room(rt);
-      }
-      if (roots.size() >= 2 && any_room) continue;
-      kept[k] = 0;
-      changed = true;
-      for (size_t j = 1; j < roots.size(); ++j) parent[findRoot(parent, roots[j])] = findRoot(parent, roots[0]);
-    }
-    if (!changed) break;
-  }
-  for (size_t i = 0; i < N; ++i) out[i] = K[i] && kept[K[i]];
+  for (size_t i = 0; i < N; ++i) out[i] = mask.data[i] && grid.data[i] == static_cast<uint8_t>(CellState::Free);
   return out;
 }
 
@@ -286,7 +205,6 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   if (!(p.min_area >= 0) || !(p.speck_area >= 0) || !(p.min_width >= 0))
     throw GridMapError("areas: min_area, min_width and speck_area must be >= 0");
   if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
-  if (!(p.room_wall_fraction >= 0 && p.room_wall_fraction <= 1)) throw GridMapError("areas: room_wall_fraction must be in [0, 1]");
   if (!(p.passage_side_weight > 0 && p.passage_side_weight <= 1)) throw GridMapError("areas: passage_side_weight must be in (0, 1]");
   if (!(p.max_opening >= 0) || !(p.opening_band >= 0) || !(p.min_wall_piece >= 0))
     throw GridMapError("areas: max_opening, opening_band and min_wall_piece must be >= 0");

@@ -36,9 +36,6 @@ struct AreaParams {
   double opening_band = 1.0;     ///< a wall pixel is on a line when within this distance of it (px), >= 0
   double min_wall_piece = 8.0;   ///< a wall piece along a line is at least this long (px); shorter runs of wall
                                  ///< pixels support an opening only where a wall ends on the line, >= 0
-  double room_wall_fraction = 0.65; ///< a compartment is a room when at least this fraction of its border is
-                                    ///< wall (the rest: openings); an opening with no room on either side
-                                    ///< opens, [0, 1]
   double passage_side_weight = 0.5; ///< with room tags: an elongated untagged piece (a corridor) joins through its
                                     ///< ends rather than its sides; its side connections count this much of their
                                     ///< openness, (0, 1]
@@ -64,19 +61,24 @@ struct AreaResult {
 };
 
 /** \brief The openings of the walls: along every wall line, each run of free pixels between two wall pieces on
- *  the line (pieces of wall along it, at least min_wall_piece long, or walls that end on it; not walls it
- *  merely crosses), at most max_opening long and with no unknown pixel,
- *  drawn as an 8-connected segment (so it cuts every 4-connected path) joined to the wall pieces at its ends;
- *  then only the openings of rooms are kept: with all openings closed, a compartment whose border is at
- *  least room_wall_fraction wall is a room, and an opening with no room on either side is opened (its
- *  sides join), until every opening left closes a room.
- *  A door, the mouth of a cubicle or of a room open onto a corridor: a gap in the line of a wall.
+ *  the line (pieces of wall along it, at least min_wall_piece long, or walls that end on it: at least
+ *  min_wall_piece on one side of the line and less than half that on the other; not walls it merely crosses),
+ *  at most max_opening long and with no unknown pixel, drawn as an 8-connected segment (so it cuts every
+ *  4-connected path) joined to the wall pieces at its ends.
+ *  A door, the mouth of a cubicle or of a room open onto a corridor: a gap in the line of a wall; but also a
+ *  line across a corridor between aligned walls, which segmentAreas joins back (see there).
  *  Returns a mask (1 = opening) of the grid's size; empty lines or max_opening 0 give no opening. */
 std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& walls, const AreaParams& params);
 
-/** \brief Segments free space. With room tags and walls (and max_opening > 0), each tag floods only its own
- *  compartment (wall openings closed), and what no tag reached joins, one connected piece at a time
- *  (openings between untagged compartments open), the tagged area it touches along the most pixels.
+/** \brief Segments free space. With room tags and walls (and max_opening > 0), one room per tag:
+ *  - regions: free space with the wall openings closed (compartments), split where a door-like saddle
+ *    separates two maxima of the distance (the automatic markers' rule); each tag's marker seeds its region;
+ *  - untagged regions that meet without a door (saddle / wider peak above door_ratio) are one piece;
+ *  - pieces join along their most open connections first (width, capped by the narrower side, over the
+ *    wider side's width; an opening's width is the distance on it), never two tags into one area: a
+ *    watershed on the graph of pieces seeded by the tags. An elongated untagged piece (a corridor) counts
+ *    its connections along its sides at passage_side_weight: a passage goes on through its ends, and the
+ *    rooms along it open onto its sides. Pieces that reach no tag stay areas of their own.
  *  \throws GridMapError on invalid parameters or a tag outside free space. */
 AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& tags,
                         const std::vector<DoorSpec>& doors, bool automatic, const AreaParams& params,

@@ -42,8 +42,6 @@ class MapParams:
     opening_band: a wall pixel is on a wall line when within this distance of it (m).
     min_wall_piece: a piece of wall along a line is at least this long (m); shorter runs of wall pixels
         support an opening only where a wall ends on the line (not where the line crosses a wall).
-    room_wall_fraction: with every opening closed, a compartment whose border is at least this fraction
-        wall is a room; openings with no room on either side (lines across corridors) are not kept.
     passage_side_weight: with room tags, an elongated piece no tag reached (a corridor) joins a neighbour
         through its ends rather than its sides: a connection along its side counts this fraction of its
         openness (0 < w <= 1; 1: sides count as much as ends).
@@ -64,7 +62,6 @@ class MapParams:
     max_opening: float = 3.0
     opening_band: float = 0.05
     min_wall_piece: float = 0.4
-    room_wall_fraction: float = 0.65
     passage_side_weight: float = 0.5
     entrance_offset: float = 0.6
     unknown_tolerance: int = 3
@@ -89,7 +86,6 @@ class MapParams:
             "areas.max_opening": self.max_opening / r,
             "areas.opening_band": self.opening_band / r,
             "areas.min_wall_piece": self.min_wall_piece / r,
-            "areas.room_wall_fraction": float(self.room_wall_fraction),
             "areas.passage_side_weight": float(self.passage_side_weight),
             "graph.entrance_offset": max(1.0, self.entrance_offset / r),
             "graph.door_search": max(2.0, self.entrance_offset / r),
