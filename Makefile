@@ -9,7 +9,7 @@ VENV   := .venv
 PY     := $(VENV)/bin/python
 BUILD  := build/py
 SUDO   := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
-SOURCES := $(shell find cpp bindings -type f 2>/dev/null) CMakeLists.txt pyproject.toml
+SOURCES := $(shell find cpp bindings tests/cpp -type f 2>/dev/null) $(wildcard bench/*.cpp) CMakeLists.txt pyproject.toml
 DEMO_MAP ?= ../shared/data/maps/thesis/dis-B1-2011-09-27.yaml
 DEMO_WORLD ?= examples/dis-B1_world.yaml
 DEMO_OUT ?= out/demo

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <tuple>
@@ -265,38 +267,46 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   std::vector<int> tag_of_label(1, -1);  // label -> tag index
 
   if (!automatic && !tags.empty()) {
-    std::vector<int> seeds;
+    const bool compartments = walls != nullptr && p.max_opening > 0;
+    if (compartments) res.opening = wallOpenings(grid, *walls, p);
+    auto on_opening = [&](int n) { return compartments && res.opening[n] != 0; };
+    std::vector<int> seeds, stack;
     for (size_t k = 0; k < tags.size(); ++k) {
       const int c = static_cast<int>(std::floor(tags[k].col)), r = static_cast<int>(std::floor(tags[k].row));
       if (c < 0 || r < 0 || c >= W || r >= H) throw GridMapError("room tag " + std::to_string(k) + " is outside the map");
       int pix = r * W + c;
       if (!allow[pix]) throw GridMapError("room tag " + std::to_string(k) + " is not in free space (inside a wall, unknown space or on a door)");
       // The marker is the largest free disk around the tag (the open space the user stands in), so the
-      // flood starts from the room's body and not from a point that may sit next to a wall.
+      // flood starts from the room's body and not from a point that may sit next to a wall; only the part
+      // of the disk on the tag's side of the wall openings (a disk may reach through a room's mouth).
       const double radius = std::max(0.0, res.distance[pix] - 1.0);
-      const int rad = static_cast<int>(std::floor(radius));
       const int label = static_cast<int>(tag_of_label.size());
       bool placed = false;
-      for (int dr = -rad; dr <= rad; ++dr)
-        for (int dc = -rad; dc <= rad; ++dc) {
-          const int nc = c + dc, nr = r + dr;
-          if (nc < 0 || nr < 0 || nc >= W || nr >= H || dc * dc + dr * dr > radius * radius) continue;
-          const int n = nr * W + nc;
-          if (!allow[n] || res.labels[n] != 0) continue;
-          res.labels[n] = label;
-          seeds.push_back(n);
-          placed = true;
-        }
-      if (!placed && res.labels[pix] == 0) {
+      auto in_disk = [&](int n) {
+        const int dc = n % W - c, dr = n / W - r;
+        return dc * dc + dr * dr <= radius * radius;
+      };
+      if (res.labels[pix] == 0) {
         res.labels[pix] = label;
         seeds.push_back(pix);
         placed = true;
+        stack.assign(1, pix);
+        while (!stack.empty()) {
+          const int x = stack.back();
+          stack.pop_back();
+          const int cx = x % W, rx = x / W;
+          const int nb[4] = {cx > 0 ? x - 1 : -1, cx + 1 < W ? x + 1 : -1, rx > 0 ? x - W : -1, rx + 1 < H ? x + W : -1};
+          for (int n : nb) {
+            if (n < 0 || !allow[n] || res.labels[n] != 0 || on_opening(n) || !in_disk(n)) continue;
+            res.labels[n] = label;
+            seeds.push_back(n);
+            stack.push_back(n);
+          }
+        }
       }
       if (!placed) continue;  // on another tag's marker: that tag names the area
       tag_of_label.push_back(static_cast<int>(k));
     }
-    const bool compartments = walls != nullptr && p.max_opening > 0;
-    if (compartments) res.opening = wallOpenings(grid, *walls, p);
     if (!compartments) {
       flood.run(seeds, qmax);
     } else {
@@ -313,13 +323,23 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
       for (int s : seeds)
         if (res.opening[s]) closed[s] = 1;  // a marker on an opening still floods
       const int ntag_labels = static_cast<int>(tag_of_label.size());
-      for (int s : persistentPeaks(W, H, q, closed, qmax, p)) {
+      // Within the compartments, distances are to walls and openings alike: the body of each compartment
+      // (near a room's mouth, the distance through the mouth is not the corridor's width).
+      cv::Mat cin = dtin.clone(), cdist;
+      for (size_t i = 0; i < N; ++i)
+        if (res.opening[i]) cin.data[i] = 0;
+      cv::distanceTransform(cin, cdist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+      std::vector<int> qc(N, 0);
+      const float* CD = cdist.ptr<float>(0);
+      for (size_t i = 0; i < N; ++i)
+        if (closed[i]) qc[i] = static_cast<int>(CD[i] * kQuant);
+      for (int s : persistentPeaks(W, H, qc, closed, qmax, p)) {
         if (res.labels[s] != 0) continue;  // on a tag's marker
         res.labels[s] = static_cast<int32_t>(tag_of_label.size());
         tag_of_label.push_back(-1);
         seeds.push_back(s);
       }
-      Flood f1{W, H, q, closed, res.labels};
+      Flood f1{W, H, qc, closed, res.labels};
       f1.run(seeds, qmax);
       const int nl = static_cast<int>(tag_of_label.size());
       // Edges between regions: the widest point of their border (within free space, the saddle: the lower
@@ -374,10 +394,10 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
             continue;
           }
           shape[a].add(c, r);
-          rpeak[a] = std::max(rpeak[a], q[i]);
+          rpeak[a] = std::max(rpeak[a], qc[i]);
           const int nb[2] = {c + 1 < W ? i + 1 : -1, r + 1 < H ? i + W : -1};
           for (int n : nb)
-            if (n >= 0 && allow[n] && res.labels[n]) add(a, res.labels[n], std::min(q[i], q[n]), i);
+            if (n >= 0 && allow[n] && res.labels[n]) add(a, res.labels[n], std::min(qc[i], qc[n]), i);
         }
       // How open an edge is: its width against the wider region's (a passage can be no wider than the
       // narrower region it joins), so 1 is no bottleneck at all and door_ratio or less is a door.
@@ -421,6 +441,7 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
         double d = std::fabs(std::remainder(ga - ba, kPi));
         return ge >= 4.0 && d < kPi / 4;  // elongated (2:1) and the border runs along its length
       };
+      if (std::getenv("DBG_AREAS")) std::fprintf(stderr, "nl %d ntag %d edges %zu gedges %zu\n", nl, ntag_labels, edge.size(), gedge.size());
       std::vector<std::tuple<double, int, int>> order;
       order.reserve(gedge.size());
       for (const auto& kv : gedge) {
@@ -428,6 +449,11 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
         double s = ratio(kv.second.width, gpeak[a], gpeak[b]);
         if (along_side(a, kv.second.border) || along_side(b, kv.second.border)) s *= p.passage_side_weight;
         order.emplace_back(s, a, b);
+        if (std::getenv("DBG_AREAS")) {
+          double ga, ge, ba, be;
+          gshape[a].axis(ga, ge); kv.second.border.axis(ba, be);
+          std::fprintf(stderr, "edge %d-%d w %d peaks %d %d owner %d %d score %.3f side %d %d gaxis %.2f elong %.1f baxis %.2f n %.0f\n", a, b, kv.second.width, gpeak[a], gpeak[b], owner[a], owner[b], s, along_side(a, kv.second.border), along_side(b, kv.second.border), ga, ge, ba, kv.second.border.n);
+        }
       }
       std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
         return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;

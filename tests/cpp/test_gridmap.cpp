@@ -1,5 +1,7 @@
 // Unit tests of cpp/gridmap on small synthetic maps whose walls, cells, areas and graph are known.
+#include <array>
 #include <cmath>
+#include <cstdlib>
 #include <cstdio>
 #include <functional>
 #include <set>
@@ -252,6 +254,108 @@ void testWallOpeningsCloseRooms() {
   CHECK(plain.labels[38 * 150 + 36] != plain.labels[20 * 150 + 75] || plain.labels[38 * 150 + 110] != plain.labels[20 * 150 + 75]);
 }
 
+/** An occupancy grid W x H px, free inside, with the given rectangles [c0, c1) x [r0, r1) occupied. */
+OccupancyGrid gridWith(int W, int H, const std::vector<std::array<int, 4>>& walls) {
+  OccupancyGrid g;
+  g.frame.width = W;
+  g.frame.height = H;
+  g.data.assign(static_cast<size_t>(W) * H, static_cast<uint8_t>(CellState::Free));
+  for (const auto& w : walls)
+    for (int r = w[2]; r < w[3]; ++r)
+      for (int c = w[0]; c < w[1]; ++c) g.data[static_cast<size_t>(r) * W + c] = static_cast<uint8_t>(CellState::Occupied);
+  return g;
+}
+
+// A corridor 20 px wide between two rows of cubicles whose mouths (42-52 px) are wider than the corridor,
+// the cubicles' dividers aligned across it (so the lines of the dividers cross the corridor: lines of aligned
+// walls, as in lab_a), and a hall at its end where the corridor's only tag stands. The openings cut the
+// corridor into three untagged pieces: they must go back to the hall's tag across the lines, not to the
+// cubicles through their mouths; each cubicle stays its own area, closed at its mouth.
+void testCorridorBetweenCubicles() {
+  const int W = 262, H = 104;
+  std::vector<std::array<int, 4>> walls = {{0, W, 0, 2}, {0, W, 102, H}, {0, 2, 0, H}, {260, W, 0, H},  // outer
+                                           {198, 200, 0, 42}, {198, 200, 62, H}};                        // hall's wall
+  for (int r0 : {0, 64}) {  // the two rows of cubicles: dividers and the stubs of their front walls
+    const int r1 = r0 + 40, front = r0 == 0 ? 40 : 62;
+    walls.push_back({70, 72, r0, r1});
+    walls.push_back({130, 132, r0, r1});
+    for (const auto& s : std::vector<std::array<int, 2>>{{2, 10}, {62, 80}, {122, 140}, {190, 198}})
+      walls.push_back({s[0], s[1], front, front + 2});
+  }
+  const OccupancyGrid g = gridWith(W, H, walls);
+  WallResult w;
+  w.theta = 0;
+  w.u_min = 0, w.u_max = W, w.v_min = 0, w.v_max = H;
+  for (double off : {40.5, 62.5}) {
+    WallLine l;
+    l.axis = 1, l.offset = off;
+    w.lines.push_back(l);
+  }
+  for (double off : {70.5, 130.5, 198.5}) {
+    WallLine l;
+    l.axis = 0, l.offset = off;
+    w.lines.push_back(l);
+  }
+  AreaParams p;
+  p.max_opening = 60;
+  const std::vector<uint8_t> open = wallOpenings(g, w, p);
+  CHECK(open[40 * W + 36] == 1 && open[62 * W + 101] == 1);  // cubicle mouths
+  CHECK(open[52 * W + 70] == 1 || open[52 * W + 71] == 1);   // a line of dividers across the corridor
+  CHECK(open[52 * W + 198] == 1 || open[52 * W + 199] == 1); // the corridor's end at the hall
+  const std::vector<RoomTag> tags = {{230.5, 52.5}, {36.5, 21.5}, {101.5, 21.5}, {165.5, 21.5},
+                                     {36.5, 83.5}, {101.5, 83.5}, {165.5, 83.5}};
+  const AreaResult a = segmentAreas(g, tags, {}, false, p, &w);
+  CHECK(a.areas.size() == 7);
+  if (std::getenv("DBG")) {
+    for (int r = 36; r < 66; r += 1) {
+      for (int c = 0; c < 90; c += 1) {
+        const int i = r * W + c;
+        std::fputc(g.data[i] == 1 ? '#' : a.opening[i] ? '+' : (a.labels[i] ? '0' + a.labels[i] : '.'), stderr);
+      }
+      std::fputc('\n', stderr);
+    }
+  }
+  for (int c : {5, 36, 100, 165, 195, 230}) CHECK(a.labels[52 * W + c] == 1);  // corridor and hall: one area
+  for (int c : {20, 36, 50}) CHECK(a.labels[38 * W + c] == 2 && a.labels[66 * W + c] == 5);  // inside the mouths
+  for (int c : {20, 36, 101, 165}) CHECK(a.labels[44 * W + c] == 1 && a.labels[60 * W + c] == 1);
+  for (int k = 1; k <= 6; ++k) CHECK(a.labels[static_cast<int>(tags[k].row) * W + static_cast<int>(tags[k].col)] == k + 1);
+  // The rule that does it: a passage goes on through its ends. Counting the corridor's sides as much as its
+  // ends, the cubicles' mouths (wider than the corridor) win and a cubicle takes the corridor.
+  AreaParams same = p;
+  same.passage_side_weight = 1.0;
+  const AreaResult b = segmentAreas(g, tags, {}, false, same, &w);
+  CHECK(b.labels[52 * W + 100] != 1);
+}
+
+// A wall that ends on a wall line, poking through the thickness of the wall the line runs along, supports the
+// openings on both sides of it (two doors beside a divider, as in lab_a); the probe is metric (min_wall_piece),
+// so the same layout gives the same doors at 0.05 and at 0.025 m/px.
+void testWallEndingOnLineIsMetric() {
+  for (int s : {1, 2}) {  // pixels per 0.05 m
+    const int W = 80 * s, H = 70 * s;
+    // Outer walls; the rooms' front wall 0.2 m thick at y 2.0-2.2 m with doors at x 1.5-2.4 and 2.5-3.4 m;
+    // the divider (0.1 m) between the two rooms from the top to the front wall's far face.
+    const OccupancyGrid g = gridWith(W, H, {{0, W, 0, 2 * s}, {0, W, H - 2 * s, H}, {0, 2 * s, 0, H}, {W - 2 * s, W, 0, H},
+                                            {0, 30 * s, 40 * s, 44 * s}, {68 * s, W, 40 * s, 44 * s},
+                                            {48 * s, 50 * s, 0, 44 * s}});
+    WallResult w;
+    w.theta = 0;
+    w.u_min = 0, w.u_max = W, w.v_min = 0, w.v_max = H;
+    WallLine front;
+    front.axis = 1, front.offset = 40 * s + 0.5;
+    w.lines = {front};
+    AreaParams p;
+    p.max_opening = 60.0 * s;
+    p.opening_band = 1.0 * s;
+    p.min_wall_piece = 8.0 * s;
+    const std::vector<uint8_t> open = wallOpenings(g, w, p);
+    CHECK(open[40 * s * W + 39 * s] == 1 && open[40 * s * W + 58 * s] == 1);  // both doors
+    int n = 0;
+    for (uint8_t v : open) n += v;
+    CHECK(n >= 36 * s && n <= 44 * s);  // 18 x s px each (and the joins)
+  }
+}
+
 void testTagsAndDoors() {
   const GrayImage img = twoRooms();
   BuildInput in = inputFor(img);
@@ -423,7 +527,8 @@ void testBadMaps() {
 int main() {
   const std::vector<std::pair<const char*, std::function<void()>>> tests = {
       {"classify", testClassify}, {"frame", testFrame}, {"walls_cells_areas_graph", testWallsCellsAreasGraph},
-      {"tags_and_doors", testTagsAndDoors}, {"wall_openings_close_rooms", testWallOpeningsCloseRooms}, {"doors_that_join_no_areas", testDoorsThatJoinNoAreas}, {"rotated", testRotated},
+      {"tags_and_doors", testTagsAndDoors}, {"wall_openings_close_rooms", testWallOpeningsCloseRooms},
+      {"corridor_between_cubicles", testCorridorBetweenCubicles}, {"wall_ending_on_line_is_metric", testWallEndingOnLineIsMetric}, {"doors_that_join_no_areas", testDoorsThatJoinNoAreas}, {"rotated", testRotated},
       {"thick_walls", testThickWalls}, {"objects", testObjects}, {"bad_maps", testBadMaps}};
   for (const auto& [name, fn] : tests) {
     const int before = failures;
