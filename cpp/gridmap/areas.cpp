@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <numeric>
 #include <tuple>
@@ -441,7 +439,6 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
         double d = std::fabs(std::remainder(ga - ba, kPi));
         return ge >= 4.0 && d < kPi / 4;  // elongated (2:1) and the border runs along its length
       };
-      if (std::getenv("DBG_AREAS")) std::fprintf(stderr, "nl %d ntag %d edges %zu gedges %zu\n", nl, ntag_labels, edge.size(), gedge.size());
       std::vector<std::tuple<double, int, int>> order;
       order.reserve(gedge.size());
       for (const auto& kv : gedge) {
@@ -449,11 +446,6 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
         double s = ratio(kv.second.width, gpeak[a], gpeak[b]);
         if (along_side(a, kv.second.border) || along_side(b, kv.second.border)) s *= p.passage_side_weight;
         order.emplace_back(s, a, b);
-        if (std::getenv("DBG_AREAS")) {
-          double ga, ge, ba, be;
-          gshape[a].axis(ga, ge); kv.second.border.axis(ba, be);
-          std::fprintf(stderr, "edge %d-%d w %d peaks %d %d owner %d %d score %.3f side %d %d gaxis %.2f elong %.1f baxis %.2f n %.0f\n", a, b, kv.second.width, gpeak[a], gpeak[b], owner[a], owner[b], s, along_side(a, kv.second.border), along_side(b, kv.second.border), ga, ge, ba, kv.second.border.n);
-        }
       }
       std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
         return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;

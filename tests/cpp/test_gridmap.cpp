@@ -1,7 +1,6 @@
 // Unit tests of cpp/gridmap on small synthetic maps whose walls, cells, areas and graph are known.
 #include <array>
 #include <cmath>
-#include <cstdlib>
 #include <cstdio>
 #include <functional>
 #include <set>
@@ -306,15 +305,6 @@ void testCorridorBetweenCubicles() {
                                      {36.5, 83.5}, {101.5, 83.5}, {165.5, 83.5}};
   const AreaResult a = segmentAreas(g, tags, {}, false, p, &w);
   CHECK(a.areas.size() == 7);
-  if (std::getenv("DBG")) {
-    for (int r = 36; r < 66; r += 1) {
-      for (int c = 0; c < 90; c += 1) {
-        const int i = r * W + c;
-        std::fputc(g.data[i] == 1 ? '#' : a.opening[i] ? '+' : (a.labels[i] ? '0' + a.labels[i] : '.'), stderr);
-      }
-      std::fputc('\n', stderr);
-    }
-  }
   for (int c : {5, 36, 100, 165, 195, 230}) CHECK(a.labels[52 * W + c] == 1);  // corridor and hall: one area
   for (int c : {20, 36, 50}) CHECK(a.labels[38 * W + c] == 2 && a.labels[66 * W + c] == 5);  // inside the mouths
   for (int c : {20, 36, 101, 165}) CHECK(a.labels[44 * W + c] == 1 && a.labels[60 * W + c] == 1);
