@@ -268,7 +268,7 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
     const bool compartments = walls != nullptr && p.max_opening > 0;
     if (compartments) res.opening = wallOpenings(grid, *walls, p);
     auto on_opening = [&](int n) { return compartments && res.opening[n] != 0; };
-    std::vector<int> seeds, stack;
+    std::vector<int> seeds, stack, visit(N, 0);
     for (size_t k = 0; k < tags.size(); ++k) {
       const int c = static_cast<int>(std::floor(tags[k].col)), r = static_cast<int>(std::floor(tags[k].row));
       if (c < 0 || r < 0 || c >= W || r >= H) throw GridMapError("room tag " + std::to_string(k) + " is outside the map");
@@ -284,22 +284,27 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
         const int dc = n % W - c, dr = n / W - r;
         return dc * dc + dr * dr <= radius * radius;
       };
-      if (res.labels[pix] == 0) {
-        res.labels[pix] = label;
-        seeds.push_back(pix);
+      // The disk's pixels reached from the tag without crossing an opening; those another tag's marker
+      // already holds stay its.
+      auto claim = [&](int n) {
+        if (res.labels[n] != 0) return;
+        res.labels[n] = label;
+        seeds.push_back(n);
         placed = true;
-        stack.assign(1, pix);
-        while (!stack.empty()) {
-          const int x = stack.back();
-          stack.pop_back();
-          const int cx = x % W, rx = x / W;
-          const int nb[4] = {cx > 0 ? x - 1 : -1, cx + 1 < W ? x + 1 : -1, rx > 0 ? x - W : -1, rx + 1 < H ? x + W : -1};
-          for (int n : nb) {
-            if (n < 0 || !allow[n] || res.labels[n] != 0 || on_opening(n) || !in_disk(n)) continue;
-            res.labels[n] = label;
-            seeds.push_back(n);
-            stack.push_back(n);
-          }
+      };
+      visit[pix] = static_cast<int>(k) + 1;
+      claim(pix);
+      stack.assign(1, pix);
+      while (!stack.empty()) {
+        const int x = stack.back();
+        stack.pop_back();
+        const int cx = x % W, rx = x / W;
+        const int nb[4] = {cx > 0 ? x - 1 : -1, cx + 1 < W ? x + 1 : -1, rx > 0 ? x - W : -1, rx + 1 < H ? x + W : -1};
+        for (int n : nb) {
+          if (n < 0 || visit[n] == static_cast<int>(k) + 1 || !allow[n] || on_opening(n) || !in_disk(n)) continue;
+          visit[n] = static_cast<int>(k) + 1;
+          claim(n);
+          stack.push_back(n);
         }
       }
       if (!placed) continue;  // on another tag's marker: that tag names the area
