@@ -315,6 +315,14 @@ void testCorridorBetweenCubicles() {
   same.passage_side_weight = 1.0;
   const AreaResult b = segmentAreas(g, tags, {}, false, same, &w);
   CHECK(b.labels[52 * W + 100] != 1);
+  bool threw = false;
+  try {
+    same.passage_side_weight = 0;
+    segmentAreas(g, tags, {}, false, same, &w);
+  } catch (const GridMapError& e) {
+    threw = std::string(e.what()).find("passage_side_weight") != std::string::npos;
+  }
+  CHECK(threw);
 }
 
 // A wall that ends on a wall line, poking through the thickness of the wall the line runs along, supports the
