@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <numeric>
+#include <tuple>
+#include <utility>
 #include <opencv2/imgproc.hpp>
 
 namespace knowbot {
@@ -12,6 +14,7 @@ namespace gridmap {
 namespace {
 
 constexpr int kQuant = 4;  // distance quantisation: levels per pixel
+constexpr double kPi = 3.14159265358979323846;
 
 struct Flood {
   int W, H;
@@ -138,8 +141,11 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
         seq[k] = occ ? 'O' : on == static_cast<int>(CellState::Free) ? 'F' : 'X';
       }
       // A run of wall pixels supports an opening when it is a wall piece along the line (at least
-      // min_wall_piece long) or a wall that ends on the line (occupied on one side of it only): a wall the
-      // line merely crosses (a perpendicular or slanted one, going on both sides) does not.
+      // min_wall_piece long) or a wall that ends on the line: beyond the band it goes on at least
+      // min_wall_piece on one side and less than half that on the other (the far face of the wall the
+      // line runs along). A wall the line merely crosses (a perpendicular or slanted one, going on both
+      // sides) does not. Both lengths are min_wall_piece's, so the probe is metric.
+      const int reach = std::max(1, static_cast<int>(std::ceil(p.min_wall_piece)));
       std::vector<uint8_t> support(n, 0);
       for (int a = 0; a < n;) {
         if (seq[a] != 'O') { ++a; continue; }
@@ -147,15 +153,22 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
         while (b < n && seq[b] == 'O') ++b;
         bool ok = b - a >= p.min_wall_piece;
         if (!ok) {
-          bool side[2] = {false, false};
-          for (int k = a; k < b; ++k)
-            for (int sd = 0; sd < 2; ++sd)
-              for (int d = band + 1; d <= band + 3; ++d) {
+          // How far the wall goes on each side: the first distance beyond the band with no wall pixel
+          // across the run (widened by one step each way, for slanted ends).
+          int ext[2] = {0, 0};
+          for (int sd = 0; sd < 2; ++sd)
+            for (int d = band + 1; d <= band + reach; ++d) {
+              bool any = false;
+              for (int k = std::max(0, a - 1); k < std::min(n, b + 1) && !any; ++k) {
                 double cc, rr;
                 point(t0 + k + 0.5, (sd ? -1 : 1) * d, cc, rr);
-                side[sd] = side[sd] || state(cc, rr) == static_cast<int>(CellState::Occupied);
+                any = state(cc, rr) == static_cast<int>(CellState::Occupied);
               }
-          ok = side[0] != side[1];
+              if (!any) break;
+              ext[sd] = d - band;
+            }
+          const int lo = std::min(ext[0], ext[1]), hi = std::max(ext[0], ext[1]);
+          ok = hi >= reach && 2 * lo < reach;
         }
         for (int k = a; k < b; ++k) support[k] = ok;
         a = b;
@@ -180,65 +193,8 @@ std::vector<uint8_t> wallOpenings(const OccupancyGrid& grid, const WallResult& w
     }
   }
   const size_t N = static_cast<size_t>(W) * H;
-  const uint8_t kFree = static_cast<uint8_t>(CellState::Free), kOcc = static_cast<uint8_t>(CellState::Occupied);
-  cv::Mat open(H, W, CV_8UC1, cv::Scalar(0)), rest(H, W, CV_8UC1, cv::Scalar(0));
-  for (size_t i = 0; i < N; ++i) {
-    open.data[i] = mask.data[i] && grid.data[i] == kFree;
-    rest.data[i] = !mask.data[i] && grid.data[i] == kFree;
-  }
   std::vector<uint8_t> out(N, 0);
-  if (cv::countNonZero(open) == 0) return out;
-  // Keep only the openings of rooms. The compartments (free space with every opening closed) whose
-  // border is mostly wall are rooms; an opening with no room on either side (a line that crosses a corridor
-  // between aligned walls) opens, joining its sides; repeat until every opening left closes a room.
-  cv::Mat comp, ocomp;
-  const int nc = cv::connectedComponents(rest, comp, 4, CV_32S);
-  const int no = cv::connectedComponents(open, ocomp, 8, CV_32S);
-  const int* C = comp.ptr<int>(0);
-  const int* K = ocomp.ptr<int>(0);
-  std::vector<long long> wall(nc, 0);
-  std::vector<std::map<int, long long>> edges(no);  // opening -> compartment -> 4-neighbour contacts
-  for (int r = 0; r < H; ++r)
-    for (int c = 0; c < W; ++c) {
-      const size_t i = static_cast<size_t>(r) * W + c;
-      if (!C[i]) continue;
-      const int nb[4] = {c > 0 ? static_cast<int>(i) - 1 : -1, c + 1 < W ? static_cast<int>(i) + 1 : -1,
-                         r > 0 ? static_cast<int>(i) - W : -1, r + 1 < H ? static_cast<int>(i) + W : -1};
-      for (int n : nb) {
-        if (n < 0) continue;
-        if (grid.data[n] == kOcc) ++wall[C[i]];
-        else if (K[n]) edges[K[n]][C[i]]++;
-      }
-    }
-  std::vector<int> parent(nc);
-  std::iota(parent.begin(), parent.end(), 0);
-  std::vector<uint8_t> kept(no, 1);
-  kept[0] = 0;
-  for (int iter = 0; iter < 20; ++iter) {
-    std::vector<long long> w(nc, 0), o(nc, 0);
-    for (int k = 1; k < nc; ++k) w[findRoot(parent, k)] += wall[k];
-    for (int k = 1; k < no; ++k)
-      if (kept[k])
-        for (const auto& kv : edges[k]) o[findRoot(parent, kv.first)] += kv.second;
-    auto room = [&](int rt) { return static_cast<double>(w[rt]) >= p.room_wall_fraction * static_cast<double>(w[rt] + o[rt]); };
-    bool changed = false;
-    for (int k = 1; k < no; ++k) {
-      if (!kept[k]) continue;
-      std::vector<int> roots;
-      bool any_room = false;
-      for (const auto& kv : edges[k]) {
-        const int rt = findRoot(parent, kv.first);
-        if (std::find(roots.begin(), roots.end(), rt) == roots.end()) roots.push_back(rt);
-        any_room = any_room || room(rt);
-      }
-      if (roots.size() >= 2 && any_room) continue;
-      kept[k] = 0;
-      changed = true;
-      for (size_t j = 1; j < roots.size(); ++j) parent[findRoot(parent, roots[j])] = findRoot(parent, roots[0]);
-    }
-    if (!changed) break;
-  }
-  for (size_t i = 0; i < N; ++i) out[i] = K[i] && kept[K[i]];
+  for (size_t i = 0; i < N; ++i) out[i] = mask.data[i] && grid.data[i] == static_cast<uint8_t>(CellState::Free);
   return out;
 }
 
@@ -249,7 +205,7 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   if (!(p.min_area >= 0) || !(p.speck_area >= 0) || !(p.min_width >= 0))
     throw GridMapError("areas: min_area, min_width and speck_area must be >= 0");
   if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
-  if (!(p.room_wall_fraction >= 0 && p.room_wall_fraction <= 1)) throw GridMapError("areas: room_wall_fraction must be in [0, 1]");
+  if (!(p.passage_side_weight > 0 && p.passage_side_weight <= 1)) throw GridMapError("areas: passage_side_weight must be in (0, 1]");
   if (!(p.max_opening >= 0) || !(p.opening_band >= 0) || !(p.min_wall_piece >= 0))
     throw GridMapError("areas: max_opening, opening_band and min_wall_piece must be >= 0");
   const int W = grid.frame.width, H = grid.frame.height;
@@ -309,83 +265,222 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   std::vector<int> tag_of_label(1, -1);  // label -> tag index
 
   if (!automatic && !tags.empty()) {
-    std::vector<int> seeds;
+    const bool compartments = walls != nullptr && p.max_opening > 0;
+    if (compartments) res.opening = wallOpenings(grid, *walls, p);
+    auto on_opening = [&](int n) { return compartments && res.opening[n] != 0; };
+    std::vector<int> seeds, stack, visit(N, 0);
     for (size_t k = 0; k < tags.size(); ++k) {
       const int c = static_cast<int>(std::floor(tags[k].col)), r = static_cast<int>(std::floor(tags[k].row));
       if (c < 0 || r < 0 || c >= W || r >= H) throw GridMapError("room tag " + std::to_string(k) + " is outside the map");
       int pix = r * W + c;
       if (!allow[pix]) throw GridMapError("room tag " + std::to_string(k) + " is not in free space (inside a wall, unknown space or on a door)");
       // The marker is the largest free disk around the tag (the open space the user stands in), so the
-      // flood starts from the room's body and not from a point that may sit next to a wall.
+      // flood starts from the room's body and not from a point that may sit next to a wall; only the part
+      // of the disk on the tag's side of the wall openings (a disk may reach through a room's mouth).
       const double radius = std::max(0.0, res.distance[pix] - 1.0);
-      const int rad = static_cast<int>(std::floor(radius));
       const int label = static_cast<int>(tag_of_label.size());
       bool placed = false;
-      for (int dr = -rad; dr <= rad; ++dr)
-        for (int dc = -rad; dc <= rad; ++dc) {
-          const int nc = c + dc, nr = r + dr;
-          if (nc < 0 || nr < 0 || nc >= W || nr >= H || dc * dc + dr * dr > radius * radius) continue;
-          const int n = nr * W + nc;
-          if (!allow[n] || res.labels[n] != 0) continue;
-          res.labels[n] = label;
-          seeds.push_back(n);
-          placed = true;
-        }
-      if (!placed && res.labels[pix] == 0) {
-        res.labels[pix] = label;
-        seeds.push_back(pix);
+      auto in_disk = [&](int n) {
+        const int dc = n % W - c, dr = n / W - r;
+        return dc * dc + dr * dr <= radius * radius;
+      };
+      // The disk's pixels reached from the tag without crossing an opening; those another tag's marker
+      // already holds stay its.
+      auto claim = [&](int n) {
+        if (res.labels[n] != 0) return;
+        res.labels[n] = label;
+        seeds.push_back(n);
         placed = true;
+      };
+      visit[pix] = static_cast<int>(k) + 1;
+      claim(pix);
+      stack.assign(1, pix);
+      while (!stack.empty()) {
+        const int x = stack.back();
+        stack.pop_back();
+        const int cx = x % W, rx = x / W;
+        const int nb[4] = {cx > 0 ? x - 1 : -1, cx + 1 < W ? x + 1 : -1, rx > 0 ? x - W : -1, rx + 1 < H ? x + W : -1};
+        for (int n : nb) {
+          if (n < 0 || visit[n] == static_cast<int>(k) + 1 || !allow[n] || on_opening(n) || !in_disk(n)) continue;
+          visit[n] = static_cast<int>(k) + 1;
+          claim(n);
+          stack.push_back(n);
+        }
       }
       if (!placed) continue;  // on another tag's marker: that tag names the area
       tag_of_label.push_back(static_cast<int>(k));
     }
-    const bool compartments = walls != nullptr && p.max_opening > 0;
-    if (compartments) res.opening = wallOpenings(grid, *walls, p);
     if (!compartments) {
       flood.run(seeds, qmax);
     } else {
-      // Each tag floods its own compartment: the wall openings are closed.
+      // Regions: free space with the wall openings closed (compartments), split further where a door-like
+      // bottleneck separates two maxima of the distance (the automatic markers' rule); each tag's marker
+      // seeds the region it is in. Then the regions are merged along their widest connections first (a
+      // passage's width is the distance at its saddle; an opening's, the largest distance on it), never
+      // two tags into one area: each untagged region joins the tag it reaches through the widest
+      // bottleneck (a watershed on the graph of regions, seeded by the tags), so a corridor piece cut off
+      // by a line of aligned walls goes back to the corridor across that line, not to a room through its
+      // door. Regions that reach no tag stay areas of their own.
       std::vector<uint8_t> closed(N);
       for (size_t i = 0; i < N; ++i) closed[i] = allow[i] && !res.opening[i];
       for (int s : seeds)
         if (res.opening[s]) closed[s] = 1;  // a marker on an opening still floods
-      Flood f1{W, H, q, closed, res.labels};
-      f1.run(seeds, qmax);
-      // What no tag reached, one 4-connected piece at a time (openings open between untagged pieces), joins
-      // the tagged area it touches along the most pixels; pieces touching none get automatic markers below.
-      std::vector<int32_t> piece(N, 0);
-      std::vector<int> stack;
-      int npieces = 0;
-      for (size_t i0 = 0; i0 < N; ++i0) {
-        if (!allow[i0] || res.labels[i0] != 0 || piece[i0] != 0) continue;
-        const int id = ++npieces;
-        std::vector<int> members;
-        std::map<int, long long> touch;
-        stack.assign(1, static_cast<int>(i0));
-        piece[i0] = id;
-        while (!stack.empty()) {
-          const int x = stack.back();
-          stack.pop_back();
-          members.push_back(x);
-          const int cx = x % W, rx = x / W;
-          const int nb[4] = {cx > 0 ? x - 1 : -1, cx + 1 < W ? x + 1 : -1, rx > 0 ? x - W : -1, rx + 1 < H ? x + W : -1};
-          for (int nn : nb) {
-            if (nn < 0 || !allow[nn]) continue;
-            if (res.labels[nn] != 0) {
-              touch[res.labels[nn]]++;
-            } else if (piece[nn] == 0) {
-              piece[nn] = id;
-              stack.push_back(nn);
-            }
-          }
-        }
-        int best = 0;
-        long long best_n = 0;
-        for (const auto& kv : touch)
-          if (kv.second > best_n) { best = kv.first; best_n = kv.second; }
-        if (best)
-          for (int x : members) res.labels[x] = best;
+      const int ntag_labels = static_cast<int>(tag_of_label.size());
+      // Within the compartments, distances are to walls and openings alike: the body of each compartment
+      // (near a room's mouth, the distance through the mouth is not the corridor's width).
+      cv::Mat cin = dtin.clone(), cdist;
+      for (size_t i = 0; i < N; ++i)
+        if (res.opening[i]) cin.data[i] = 0;
+      cv::distanceTransform(cin, cdist, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+      std::vector<int> qc(N, 0);
+      const float* CD = cdist.ptr<float>(0);
+      for (size_t i = 0; i < N; ++i)
+        if (closed[i]) qc[i] = static_cast<int>(CD[i] * kQuant);
+      for (int s : persistentPeaks(W, H, qc, closed, qmax, p)) {
+        if (res.labels[s] != 0) continue;  // on a tag's marker
+        res.labels[s] = static_cast<int32_t>(tag_of_label.size());
+        tag_of_label.push_back(-1);
+        seeds.push_back(s);
       }
+      Flood f1{W, H, qc, closed, res.labels};
+      f1.run(seeds, qmax);
+      const int nl = static_cast<int>(tag_of_label.size());
+      // Edges between regions: the widest point of their border (within free space, the saddle: the lower
+      // distance of two neighbouring pixels; across an opening, the distance on the opening's pixels that
+      // touch both, 8-neighbours, so two openings that meet at a wall corner do not lend one's width to
+      // the other) and the border's shape (moments of its pixels).
+      struct Moments {
+        double n = 0, x = 0, y = 0, xx = 0, xy = 0, yy = 0;
+        void add(double px, double py) { n += 1, x += px, y += py, xx += px * px, xy += px * py, yy += py * py; }
+        void add(const Moments& o) { n += o.n, x += o.x, y += o.y, xx += o.xx, xy += o.xy, yy += o.yy; }
+        /** Principal direction (radians) and elongation (major / minor variance). */
+        void axis(double& angle, double& elong) const {
+          const double mx = x / n, my = y / n;
+          const double a = xx / n - mx * mx, b = xy / n - mx * my, c = yy / n - my * my;
+          angle = 0.5 * std::atan2(2 * b, a - c);
+          const double tr = a + c, det = a * c - b * b, disc = std::sqrt(std::max(0.0, tr * tr / 4 - det));
+          const double l1 = tr / 2 + disc, l2 = std::max(1e-9, tr / 2 - disc);
+          elong = l1 / l2;
+        }
+      };
+      struct Edge {
+        int width = 0;
+        Moments border;
+      };
+      std::map<std::pair<int, int>, Edge> edge;
+      auto add = [&](int a, int b, int w, int pix) {
+        if (a == b || a == 0 || b == 0) return;
+        Edge& e = edge[std::minmax(a, b)];
+        e.width = std::max(e.width, w);
+        e.border.add(pix % W, pix / W);
+      };
+      std::vector<Moments> shape(nl);
+      std::vector<int> rpeak(nl, 0);
+      std::vector<uint8_t> gap(N, 0);  // free pixels no flood reached: the openings
+      for (int r = 0; r < H; ++r)
+        for (int c = 0; c < W; ++c) {
+          const int i = r * W + c;
+          if (!allow[i]) continue;
+          const int a = res.labels[i];
+          if (!a) {
+            gap[i] = 1;
+            int seen[8], ns = 0;
+            for (int dr = -1; dr <= 1; ++dr)
+              for (int dc = -1; dc <= 1; ++dc) {
+                const int cc = c + dc, rr = r + dr;
+                if ((dr == 0 && dc == 0) || cc < 0 || rr < 0 || cc >= W || rr >= H) continue;
+                const int b = res.labels[rr * W + cc];
+                if (b && std::find(seen, seen + ns, b) == seen + ns) seen[ns++] = b;
+              }
+            for (int x = 0; x < ns; ++x)
+              for (int y = x + 1; y < ns; ++y) add(seen[x], seen[y], q[i], i);
+            continue;
+          }
+          shape[a].add(c, r);
+          rpeak[a] = std::max(rpeak[a], qc[i]);
+          const int nb[2] = {c + 1 < W ? i + 1 : -1, r + 1 < H ? i + W : -1};
+          for (int n : nb)
+            if (n >= 0 && allow[n] && res.labels[n]) add(a, res.labels[n], std::min(qc[i], qc[n]), i);
+        }
+      // How open an edge is: its width against the wider region's (a passage can be no wider than the
+      // narrower region it joins), so 1 is no bottleneck at all and door_ratio or less is a door.
+      auto ratio = [&](int w, int pa, int pb) {
+        return static_cast<double>(std::min({w, pa, pb})) / std::max(1, std::max(pa, pb));
+      };
+      std::vector<int> parent(nl), owner(nl, 0);  // owner: the tag label of a root's group, 0 none
+      std::iota(parent.begin(), parent.end(), 0);
+      for (int a = 1; a < ntag_labels; ++a) owner[a] = a;
+      // 1. Untagged regions that meet without a door are one piece of space (a corridor cut by lines of
+      //    aligned walls, the bumps of a room).
+      for (const auto& kv : edge) {
+        const int a = kv.first.first, b = kv.first.second;
+        if (owner[a] || owner[b] || ratio(kv.second.width, rpeak[a], rpeak[b]) <= p.door_ratio) continue;
+        parent[findRoot(parent, b)] = findRoot(parent, a);
+      }
+      // 2. The pieces, as wholes, join along their most open connections first (a watershed on the graph
+      //    of pieces seeded by the tags; never two tags into one area). A passage goes on through its ends:
+      //    an elongated untagged piece's connections along its sides (the mouths of the rooms beside a
+      //    corridor) count passage_side_weight of their openness.
+      std::vector<Moments> gshape(nl);
+      std::vector<int> gpeak(nl, 0);
+      for (int a = 1; a < nl; ++a) {
+        const int g = findRoot(parent, a);
+        gshape[g].add(shape[a]);
+        gpeak[g] = std::max(gpeak[g], rpeak[a]);
+      }
+      std::map<std::pair<int, int>, Edge> gedge;
+      for (const auto& kv : edge) {
+        const int ga = findRoot(parent, kv.first.first), gb = findRoot(parent, kv.first.second);
+        if (ga == gb) continue;
+        Edge& e = gedge[std::minmax(ga, gb)];
+        e.width = std::max(e.width, kv.second.width);
+        e.border.add(kv.second.border);
+      }
+      auto along_side = [&](int g, const Moments& border) {
+        if (owner[g] || gshape[g].n < 2 || border.n < 2) return false;
+        double ga, ge, ba, be;
+        gshape[g].axis(ga, ge);
+        border.axis(ba, be);
+        double d = std::fabs(std::remainder(ga - ba, kPi));
+        return ge >= 4.0 && d < kPi / 4;  // elongated (2:1) and the border runs along its length
+      };
+      std::vector<std::tuple<double, int, int>> order;
+      order.reserve(gedge.size());
+      for (const auto& kv : gedge) {
+        const int a = kv.first.first, b = kv.first.second;
+        double s = ratio(kv.second.width, gpeak[a], gpeak[b]);
+        if (along_side(a, kv.second.border) || along_side(b, kv.second.border)) s *= p.passage_side_weight;
+        order.emplace_back(s, a, b);
+      }
+      std::sort(order.begin(), order.end(), [](const auto& x, const auto& y) {
+        return std::get<0>(x) != std::get<0>(y) ? std::get<0>(x) > std::get<0>(y) : x < y;
+      });
+      for (const auto& e : order) {
+        const int ra = findRoot(parent, std::get<1>(e)), rb = findRoot(parent, std::get<2>(e));
+        if (ra == rb || (owner[ra] && owner[rb])) continue;
+        parent[rb] = ra;
+        owner[ra] = owner[ra] ? owner[ra] : owner[rb];
+      }
+      // Pieces that reach no tag stay areas of their own.
+      std::vector<int32_t> to(nl, 0);
+      for (int a = 1; a < nl; ++a) {
+        const int o = owner[findRoot(parent, a)];
+        to[a] = o ? o : a;
+      }
+      for (size_t i = 0; i < N; ++i) res.labels[i] = to[res.labels[i]];
+      // The openings' own pixels go to the areas beside them (widest path from their sides).
+      std::vector<int> edge_seeds;
+      for (size_t i = 0; i < N; ++i) {
+        if (!gap[i]) continue;
+        const int c = static_cast<int>(i % W), r = static_cast<int>(i / W), ii = static_cast<int>(i);
+        const int nb[4] = {c > 0 ? ii - 1 : -1, c + 1 < W ? ii + 1 : -1, r > 0 ? ii - W : -1, r + 1 < H ? ii + W : -1};
+        for (int n : nb)
+          if (n >= 0 && res.labels[n] != 0) edge_seeds.push_back(n);
+      }
+      std::sort(edge_seeds.begin(), edge_seeds.end());
+      edge_seeds.erase(std::unique(edge_seeds.begin(), edge_seeds.end()), edge_seeds.end());
+      Flood f2{W, H, q, allow, res.labels};
+      f2.run(edge_seeds, qmax);
     }
   }
   // Automatic markers on whatever the tags did not reach (everything in automatic mode).
