@@ -67,6 +67,7 @@ void applyParams(BuildParams& p, const py::dict& d) {
       {"areas.min_area", [&](const py::handle& v) { p.areas.min_area = v.cast<double>(); }},
       {"areas.min_width", [&](const py::handle& v) { p.areas.min_width = v.cast<double>(); }},
       {"areas.speck_area", [&](const py::handle& v) { p.areas.speck_area = v.cast<double>(); }},
+      {"areas.furniture_size", [&](const py::handle& v) { p.areas.furniture_size = v.cast<double>(); }},
       {"areas.door_thickness", [&](const py::handle& v) { p.areas.door_thickness = v.cast<double>(); }},
       {"areas.door_extension", [&](const py::handle& v) { p.areas.door_extension = v.cast<double>(); }},
       {"areas.max_opening", [&](const py::handle& v) { p.areas.max_opening = v.cast<double>(); }},

@@ -202,8 +202,8 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
                         bool automatic, const AreaParams& p, const WallResult* walls) {
   if (!(p.door_ratio > 0 && p.door_ratio <= 1)) throw GridMapError("areas: door_ratio must be in (0, 1]");
   if (!(p.min_persistence >= 0)) throw GridMapError("areas: min_persistence must be >= 0");
-  if (!(p.min_area >= 0) || !(p.speck_area >= 0) || !(p.min_width >= 0))
-    throw GridMapError("areas: min_area, min_width and speck_area must be >= 0");
+  if (!(p.min_area >= 0) || !(p.speck_area >= 0) || !(p.min_width >= 0) || !(p.furniture_size >= 0))
+    throw GridMapError("areas: min_area, min_width, speck_area and furniture_size must be >= 0");
   if (!(p.door_thickness >= 1) || !(p.door_extension >= 0)) throw GridMapError("areas: door_thickness >= 1, door_extension >= 0");
   if (!(p.passage_side_weight > 0 && p.passage_side_weight <= 1)) throw GridMapError("areas: passage_side_weight must be in (0, 1]");
   if (!(p.max_opening >= 0) || !(p.opening_band >= 0) || !(p.min_wall_piece >= 0))
@@ -230,22 +230,40 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   std::vector<uint8_t> allow(N, 0);
   for (size_t i = 0; i < N; ++i) allow[i] = grid.data[i] == static_cast<uint8_t>(CellState::Free) && !res.barrier[i];
 
-  // Distance transform; small obstacle specks (not door barriers) do not shape it.
+  // Distance transform; small obstacle specks and furniture (not door barriers) do not shape it.
   cv::Mat dtin(H, W, CV_8UC1);
   for (size_t i = 0; i < N; ++i) dtin.data[i] = allow[i] ? 255 : 0;
-  if (p.speck_area > 0) {
+  if (p.speck_area > 0 || p.furniture_size > 0) {
     cv::Mat obst(H, W, CV_8UC1);
     for (size_t i = 0; i < N; ++i) obst.data[i] = (!allow[i] && !res.barrier[i]) ? 255 : 0;
     cv::Mat lab, stats, cent;
     const int n = cv::connectedComponentsWithStats(obst, lab, stats, cent, 8, CV_32S);
+    const int* L = lab.ptr<int>(0);
+    // The extent of each blob: its largest width over four directions (0, 45, 90, 135 degrees), so the
+    // test does not depend on how the map is rotated.
+    std::vector<int> lo(4 * static_cast<size_t>(n), 1 << 30), hi(4 * static_cast<size_t>(n), -(1 << 30));
+    if (p.furniture_size > 0)
+      for (int r = 0; r < H; ++r)
+        for (int c = 0; c < W; ++c) {
+          const int k = L[static_cast<size_t>(r) * W + c];
+          if (!k) continue;
+          const int v[4] = {c, r, c + r, c - r};
+          for (int d = 0; d < 4; ++d) {
+            lo[4 * k + d] = std::min(lo[4 * k + d], v[d]);
+            hi[4 * k + d] = std::max(hi[4 * k + d], v[d]);
+          }
+        }
     std::vector<uint8_t> speck(n, 0);
     for (int k = 1; k < n; ++k) {
       const int x = stats.at<int>(k, cv::CC_STAT_LEFT), y = stats.at<int>(k, cv::CC_STAT_TOP);
       const int w = stats.at<int>(k, cv::CC_STAT_WIDTH), hh = stats.at<int>(k, cv::CC_STAT_HEIGHT);
       const bool border = x == 0 || y == 0 || x + w == W || y + hh == H;
-      speck[k] = !border && stats.at<int>(k, cv::CC_STAT_AREA) < p.speck_area;
+      if (border) continue;
+      double extent = 0;
+      for (int d = 0; d < 4; ++d)
+        extent = std::max(extent, (hi[4 * k + d] - lo[4 * k + d] + 1) / (d < 2 ? 1.0 : std::sqrt(2.0)));
+      speck[k] = stats.at<int>(k, cv::CC_STAT_AREA) < p.speck_area || (p.furniture_size > 0 && extent <= p.furniture_size);
     }
-    const int* L = lab.ptr<int>(0);
     for (size_t i = 0; i < N; ++i)
       if (speck[L[i]]) dtin.data[i] = 255;
   }

@@ -58,6 +58,7 @@ class MapParams:
     min_area: float = 1.0
     min_width: float = 0.3
     speck_area: float = 0.04
+    furniture_size: float = 0.0
     door_extension: float = 0.15
     max_opening: float = 3.0
     opening_band: float = 0.05
@@ -82,6 +83,7 @@ class MapParams:
             "areas.min_area": self.min_area / (r * r),
             "areas.min_width": self.min_width / r,
             "areas.speck_area": self.speck_area / (r * r),
+            "areas.furniture_size": self.furniture_size / r,
             "areas.door_extension": self.door_extension / r,
             "areas.max_opening": self.max_opening / r,
             "areas.opening_band": self.opening_band / r,
