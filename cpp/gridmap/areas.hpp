@@ -29,7 +29,7 @@ struct AreaParams {
   double min_area = 400.0;       ///< smaller segments join a neighbour; isolated ones are dropped (px^2), >= 0
   double min_width = 6.0;        ///< so do segments without a free disk of this diameter (px), >= 0
   double speck_area = 16.0;      ///< obstacle blobs smaller than this do not shape the distance transform (px^2), >= 0
-  double furniture_size = 0.0;   ///< nor do blobs clear of the map's border and of the walls (not joined to them)
+  double furniture_size = 20.0;  ///< nor do blobs clear of the map's border and of the walls (not joined to them)
                                  ///< whose extent (largest width over four directions) is at most this: furniture,
                                  ///< pillars (px); 0: none, >= 0
   double door_thickness = 2.0;   ///< thickness of the barrier drawn across a door (px), >= 1

@@ -36,6 +36,11 @@ class MapParams:
     min_persistence: ... and the lower maximum rises at least this far above the saddle.
     min_area: segments smaller than this (m^2) join their neighbour (isolated ones are left out).
     min_width: so do segments too narrow to hold a free disk of this diameter (m).
+    speck_area: obstacle blobs smaller than this (m^2) do not shape the distance transform the areas flood.
+    furniture_size: nor do obstacle blobs not joined to the walls or the map's border that are at most this
+        wide (m; largest width over four directions): tables, chairs, their legs, pillars. They stay
+        outside every area (not free), but they no longer make maxima and saddles that split a room.
+        0 turns it off.
     max_opening: with room tags, a gap of at most this length (m) between two wall pieces on a wall line (a
         door, the mouth of a cubicle or of a room open onto a corridor) closes the compartment a tag floods;
         0 turns it off.
@@ -58,7 +63,7 @@ class MapParams:
     min_area: float = 1.0
     min_width: float = 0.3
     speck_area: float = 0.04
-    furniture_size: float = 0.0
+    furniture_size: float = 1.0
     door_extension: float = 0.15
     max_opening: float = 3.0
     opening_band: float = 0.05

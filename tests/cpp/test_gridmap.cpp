@@ -325,6 +325,50 @@ void testCorridorBetweenCubicles() {
   CHECK(threw);
 }
 
+// Furniture (as in the ipa `_furnitures` maps): a meeting room 8 x 5 m (0.05 m/px) with a table drawn as a ring
+// of legs and chairs (5 x 5 px blobs, above speck_area) and two solid desks in the middle, clear of the walls.
+// The blobs' gaps are door-like saddles between the maxima inside the ring and around it, so without the
+// furniture rule automatic mode splits the room; with it the room is one area and the blobs stay out of it
+// (not free). Beside it, a second room halved by a free-standing wall (not joined to the walls, but longer
+// than furniture_size) with 0.5 m gaps at its ends: still two rooms.
+void testFurnitureDoesNotSplitRooms() {
+  const int W = 330, H = 104;
+  std::vector<std::array<int, 4>> walls = {{0, W, 0, 2}, {0, W, 102, H}, {0, 2, 0, H}, {W - 2, W, 0, H},
+                                           {162, 164, 0, 44}, {162, 164, 60, H},  // between the rooms, a door
+                                           {245, 247, 12, 92}};                   // the free-standing wall
+  for (int c = 50; c <= 110; c += 10)  // the ring of legs and chairs around the table
+    for (int r : {30, 70}) walls.push_back({c, c + 5, r, r + 5});
+  for (int r = 40; r <= 60; r += 10)
+    for (int c : {45, 115}) walls.push_back({c, c + 5, r, r + 5});
+  walls.push_back({70, 84, 46, 56});  // two desks inside the ring
+  walls.push_back({20, 34, 80, 90});
+  const OccupancyGrid g = gridWith(W, H, walls);
+  AreaParams p;  // defaults: furniture_size 20 px (1 m at 0.05 m/px)
+  const AreaResult a = segmentAreas(g, {}, {}, true, p);
+  const int room = a.labels[20 * W + 80];
+  CHECK(room != 0);
+  for (const auto& rc : std::vector<std::array<int, 2>>{{50, 60}, {50, 100}, {10, 10}, {95, 150}, {37, 52}, {62, 77}})
+    CHECK(a.labels[rc[0] * W + rc[1]] == room);
+  CHECK(a.labels[32 * W + 52] == 0 && a.labels[50 * W + 75] == 0);  // the furniture is in no area
+  const int left = a.labels[50 * W + 200], right = a.labels[50 * W + 290];
+  CHECK(left != 0 && right != 0 && left != right && left != room && right != room);
+  CHECK(a.areas.size() == 3);
+  // The rule that does it: with furniture_size 0, the table's ring splits the room.
+  AreaParams off = p;
+  off.furniture_size = 0;
+  const AreaResult b = segmentAreas(g, {}, {}, true, off);
+  CHECK(b.areas.size() > 3);
+  CHECK(b.labels[50 * W + 60] != b.labels[20 * W + 80]);
+  bool threw = false;
+  try {
+    off.furniture_size = -1;
+    segmentAreas(g, {}, {}, true, off);
+  } catch (const GridMapError& e) {
+    threw = std::string(e.what()).find("furniture_size") != std::string::npos;
+  }
+  CHECK(threw);
+}
+
 // A wall that ends on a wall line, poking through the thickness of the wall the line runs along, supports the
 // openings on both sides of it (two doors beside a divider, as in lab_a); the probe is metric (min_wall_piece),
 // so the same layout gives the same doors at 0.05 and at 0.025 m/px.
@@ -526,7 +570,7 @@ int main() {
   const std::vector<std::pair<const char*, std::function<void()>>> tests = {
       {"classify", testClassify}, {"frame", testFrame}, {"walls_cells_areas_graph", testWallsCellsAreasGraph},
       {"tags_and_doors", testTagsAndDoors}, {"wall_openings_close_rooms", testWallOpeningsCloseRooms},
-      {"corridor_between_cubicles", testCorridorBetweenCubicles}, {"wall_ending_on_line_is_metric", testWallEndingOnLineIsMetric}, {"doors_that_join_no_areas", testDoorsThatJoinNoAreas}, {"rotated", testRotated},
+      {"corridor_between_cubicles", testCorridorBetweenCubicles}, {"furniture_does_not_split_rooms", testFurnitureDoesNotSplitRooms}, {"wall_ending_on_line_is_metric", testWallEndingOnLineIsMetric}, {"doors_that_join_no_areas", testDoorsThatJoinNoAreas}, {"rotated", testRotated},
       {"thick_walls", testThickWalls}, {"objects", testObjects}, {"bad_maps", testBadMaps}};
   for (const auto& [name, fn] : tests) {
     const int before = failures;
