@@ -10,6 +10,8 @@
  *    higher maximum by a saddle at most door_ratio times their height (a door between two rooms) are
  *    rooms of their own; the others are bumps of one room (union-find over pixels in decreasing distance,
  *    i.e. the persistence of the maxima).
+ *  Obstacle specks and furniture (blobs joined neither to the walls nor to the map's border, at most
+ *  furniture_size wide) do not shape the distance transform: they split no room, and stay out of every area.
  *  Segments smaller than min_area, or too narrow to hold a disk of diameter min_width, join the
  *  neighbour they share the longest border with; isolated ones are left out (label 0).
  */
