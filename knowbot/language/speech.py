@@ -724,6 +724,12 @@ class Recognizer:
         margin_seconds: silence kept before the first and after the last loud frame (0.25 s);
             the rest is cut before decoding.
         voice: the espeak-ng voice used to derive pronunciations of new words.
+        network: how a JSGF grammar becomes the search's network: ``"minimal"`` (default), compiled
+            by :func:`knowbot.language.fsg.compile_jsgf` into a minimal automaton without null
+            transitions (grammars with weights or recursion fall back on pocketsphinx's conversion);
+            ``"pocketsphinx"``, pocketsphinx's own conversion (``add_jsgf_string``), several times
+            slower on large grammars.
+        arc_weighting: the minimal network's arc probabilities (``knowbot.language.fsg.WEIGHTINGS``).
         config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
 
     Raises:
@@ -734,8 +740,18 @@ class Recognizer:
                  max_seconds: float = 60.0, beam: float = 1e-60, word_beam: float = 1e-40,
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
-                 **config: Any) -> None:
+                 network: str = "minimal", arc_weighting: str = "uniform", **config: Any) -> None:
         from pocketsphinx import Decoder
+
+        from knowbot.language.fsg import WEIGHTINGS
+
+        if network not in ("minimal", "pocketsphinx"):
+            raise KnowbotError(f"network must be 'minimal' or 'pocketsphinx', not {network!r}", field="network")
+        if arc_weighting not in WEIGHTINGS:
+            raise KnowbotError(f"arc_weighting must be one of {', '.join(WEIGHTINGS)}, not {arc_weighting!r}",
+                               field="arc_weighting")
+        self.network = network
+        self.arc_weighting = arc_weighting
 
         if not 0.0 <= threshold <= 1.0:
             raise KnowbotError(f"threshold must be 0..1, not {threshold}", field="threshold")
@@ -817,12 +833,21 @@ class Recognizer:
                 raise KnowbotError(f"grammar {name!r} uses the word {w!r}, which has no pronunciation: "
                                    f"{e.problem}; add it with add_word(word, phones)", field=name) from None
             added.append(w)
+        from knowbot.language.fsg import compile_jsgf
+
+        graph = compile_jsgf(jsgf) if self.network == "minimal" else None
         try:
-            self._decoder.add_jsgf_string(name, jsgf)
+            if graph is not None:  # the grammar as a minimal automaton (see knowbot.language.fsg)
+                start, final, trans = graph.transitions(self.arc_weighting)
+                self._decoder.add_fsg(name, self._decoder.create_fsg(name, start, final, trans))
+            else:  # pocketsphinx's own conversion (weights, recursion, network="pocketsphinx")
+                self._decoder.add_jsgf_string(name, jsgf)
         except (ValueError, RuntimeError) as e:
             raise KnowbotError(f"pocketsphinx rejects the grammar: {e}", field=name) from None
         self._grammars[name] = jsgf
         self._fsgs.pop(name, None)
+        if graph is not None:
+            self._fsgs[name] = graph
         if activate or (activate is None and (self._active is None or self._active == name)):
             self.activate(name)
         return added
