@@ -99,7 +99,7 @@ class WordGraph:
 # ("word", w), ("ref", name)
 
 def _parse(jsgf: str) -> tuple[dict[str, tuple], str]:
-    from knowbot.language.speech import _split_rules, _tokens
+    from knowbot.language.speech import _split_rules, _tokens  # speech imports this module
 
     text = re.sub(r"/\*.*?\*/", " ", jsgf, flags=re.S)
     text = re.sub(r"//[^\n]*", " ", text)

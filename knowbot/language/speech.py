@@ -39,6 +39,7 @@ from typing import Any, Iterable, Iterator, Mapping, Union
 import numpy as np
 
 from knowbot.errors import KnowbotError
+from knowbot.language.fsg import WEIGHTINGS, WordGraph, compile_jsgf
 
 SAMPLE_RATE = 16000
 """The recogniser's sample rate (Hz): every input is resampled to it."""
@@ -743,8 +744,6 @@ class Recognizer:
                  network: str = "minimal", arc_weighting: str = "uniform", **config: Any) -> None:
         from pocketsphinx import Decoder
 
-        from knowbot.language.fsg import WEIGHTINGS
-
         if network not in ("minimal", "pocketsphinx"):
             raise KnowbotError(f"network must be 'minimal' or 'pocketsphinx', not {network!r}", field="network")
         if arc_weighting not in WEIGHTINGS:
@@ -833,8 +832,6 @@ class Recognizer:
                 raise KnowbotError(f"grammar {name!r} uses the word {w!r}, which has no pronunciation: "
                                    f"{e.problem}; add it with add_word(word, phones)", field=name) from None
             added.append(w)
-        from knowbot.language.fsg import compile_jsgf
-
         graph = compile_jsgf(jsgf) if self.network == "minimal" else None
         try:
             if graph is not None:  # the grammar as a minimal automaton (see knowbot.language.fsg)
@@ -861,7 +858,10 @@ class Recognizer:
         self._known(name)
         if name not in self._fsgs:
             self._fsgs[name] = self._decoder.parse_jsgf(self._grammars[name])
-        return bool(self._fsgs[name].accept(" ".join(sentence.split())))
+        fsg = self._fsgs[name]
+        if isinstance(fsg, WordGraph):
+            return fsg.accepts(sentence)
+        return bool(fsg.accept(" ".join(sentence.split())))
 
     def activate(self, name: str) -> None:
         """Makes ``name`` the grammar used by the next utterances. \\raises KnowbotError if unknown."""

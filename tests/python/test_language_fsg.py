@@ -1,0 +1,149 @@
+"""The JSGF -> minimal word automaton compiler (knowbot.language.fsg): the same language as
+pocketsphinx's own conversion, far fewer transitions, and a faster search on the command grammar."""
+from __future__ import annotations
+
+import random
+import time
+
+import numpy as np
+import pytest
+
+from knowbot.errors import KnowbotError
+from knowbot.language.fsg import _parse, compile_jsgf
+from knowbot.language.jsgf import command_grammar
+from knowbot.language.speech import Recognizer, espeak_available, synthesize
+
+SMALL = """#JSGF V1.0;
+grammar small;
+public <cmd> = [<polite>] (<go> | <bring> | stop) [please];
+<polite> = please | could you [please];
+<go> = (go | move) to <np> | go home;
+<bring> = bring <np> to (<np> | me);
+<np> = the [big | red] (kitchen | cup | coffee machine | coffee table) | luca;
+"""
+
+
+def _expand(expr, rules, rng: random.Random) -> list[str]:
+    """A random sentence of a parsed expression, expanded independently of the automaton."""
+    kind = expr[0]
+    if kind == "word":
+        return [expr[1]]
+    if kind == "seq":
+        return [w for e in expr[1] for w in _expand(e, rules, rng)]
+    if kind == "alt":
+        return _expand(rng.choice(expr[1]), rules, rng)
+    if kind == "opt":
+        return _expand(expr[1], rules, rng) if rng.random() < 0.5 else []
+    if kind == "ref":
+        return _expand(rules[expr[1]], rules, rng) if expr[1] != "NULL" else []
+    raise AssertionError(kind)
+
+
+def _walk(graph, rng: random.Random) -> list[str]:
+    """A random sentence of the automaton: a walk from the start that stops at a final state."""
+    out, s = [], graph.start
+    nxt: dict[int, list] = {}
+    for a, b, w in graph.arcs:
+        nxt.setdefault(a, []).append((w, b))
+    while True:
+        if s in graph.finals and (s not in nxt or rng.random() < 0.3):
+            return out
+        w, s = rng.choice(nxt[s])
+        out.append(w)
+
+
+def _mutate(words: list[str], vocab: list[str], rng: random.Random) -> list[str]:
+    w = list(words)
+    k = rng.randrange(len(w) + 1)
+    op = rng.choice(("drop", "insert", "swap"))
+    if op == "drop" and w:
+        del w[min(k, len(w) - 1)]
+    elif op == "insert":
+        w.insert(k, rng.choice(vocab))
+    elif len(w) >= 2:
+        i = rng.randrange(len(w) - 1)
+        w[i], w[i + 1] = w[i + 1], w[i]
+    return w
+
+
+@pytest.mark.parametrize("jsgf", [SMALL, command_grammar()], ids=["small", "command"])
+def test_same_language_as_pocketsphinx(jsgf):
+    graph = compile_jsgf(jsgf)
+    assert graph is not None
+    theirs = Recognizer()._decoder.parse_jsgf(jsgf)
+    rules, top = _parse(jsgf)
+    rng = random.Random(7)
+    vocab = sorted(graph.words)
+    for _ in range(300):
+        a = _expand(rules[top], rules, rng)        # a sentence of the grammar
+        assert graph.accepts(a), a
+        b = _walk(graph, rng)                        # a sentence of the automaton
+        assert theirs.accept(" ".join(b)), b
+        c = _mutate(a, vocab, rng)                   # most are not sentences: both must agree
+        assert graph.accepts(c) == bool(theirs.accept(" ".join(c))), c
+
+
+def test_small_grammar_details():
+    g = compile_jsgf(SMALL)
+    assert g.accepts("could you please bring the big coffee machine to me please")
+    assert g.accepts("go home") and g.accepts(["stop"])
+    assert not g.accepts("go to the") and not g.accepts("go to luca luca") and not g.accepts("")
+    # deterministic: one arc per state and word
+    assert len({(a, w) for a, _, w in g.arcs}) == len(g.arcs)
+    start, final, trans = g.transitions()
+    assert final == g.n_states and all(len(t) == 3 for t in trans if t[1] == final)
+    words = [t for t in trans if len(t) == 4]
+    assert len(words) == len(g.arcs)
+    for s in range(g.n_states):  # "uniform": a state's ways on share its probability
+        ways = [t[2] for t in trans if t[0] == s]
+        assert not ways or abs(sum(ways) - 1.0) < 1e-9
+    assert all(t[2] == 1.0 for t in g.transitions("flat")[2])
+    with pytest.raises(KnowbotError, match="weighting"):
+        g.transitions("zipf")
+
+
+def test_repeats_void_and_what_is_left_to_pocketsphinx():
+    g = compile_jsgf("#JSGF V1.0; grammar r; public <a> = go (left | right)+ [<VOID> now] | wait <NULL> here*;")
+    assert g.accepts("go left right left") and not g.accepts("go") and not g.accepts("go left now")
+    assert g.accepts("wait") and g.accepts("wait here here")
+    assert compile_jsgf("#JSGF V1.0; grammar w; public <a> = /0.8/ yes | /0.2/ no;") is None       # weights
+    assert compile_jsgf("#JSGF V1.0; grammar r; public <a> = go <a> | stop;") is None              # recursion
+    assert compile_jsgf("#JSGF V1.0; grammar v; public <a> = <VOID>;") is None                     # nothing
+    # the recogniser falls back on pocketsphinx's conversion for them
+    r = Recognizer({"w": "#JSGF V1.0; grammar w; public <a> = /0.8/ yes | /0.2/ no;"})
+    assert r.accepts("yes") and not r.accepts("maybe")
+
+
+def test_the_command_grammar_network_is_small():
+    big = command_grammar()
+    g = compile_jsgf(big)
+    # pocketsphinx's conversion: about 33,000 states, 31,000 word and 583,000 null transitions
+    theirs = Recognizer()._decoder.parse_jsgf(big)
+    assert g.n_states < 3000 and len(g.arcs) < 150_000 and len(g.finals) < g.n_states
+    assert theirs.accept("go to the kitchen") and g.accepts("go to the kitchen")
+
+
+def test_recognizer_network_setting():
+    r = Recognizer({"s": SMALL})
+    assert r.network == "minimal" and r.accepts("go to the red cup please") and not r.accepts("go to red cup")
+    p = Recognizer({"s": SMALL}, network="pocketsphinx")
+    assert p.accepts("go to the red cup please") and not p.accepts("go to red cup")
+    with pytest.raises(KnowbotError, match="network"):
+        Recognizer(network="fast")
+    with pytest.raises(KnowbotError, match="arc_weighting"):
+        Recognizer(arc_weighting="zipf")
+
+
+@pytest.mark.skipif(not espeak_available(), reason="espeak-ng is not installed: the test synthesises speech")
+def test_minimal_network_is_faster_on_the_command_grammar():
+    big = command_grammar()
+    x = synthesize("find the fire extinguisher near the emergency door")
+    x = np.concatenate([np.zeros(4000, np.int16), x, np.zeros(4000, np.int16)])
+    cpu, text = {}, {}
+    for net in ("minimal", "pocketsphinx"):
+        r = Recognizer({"c": big}, network=net)
+        c0 = time.process_time()
+        out = r.recognize(x)
+        cpu[net], text[net] = time.process_time() - c0, out.text
+    assert text["minimal"] == "find the fire extinguisher near the emergency door"
+    assert cpu["minimal"] * 2 < cpu["pocketsphinx"], cpu  # measured: about 4 x faster
