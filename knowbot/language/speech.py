@@ -767,9 +767,14 @@ class Recognizer:
         self.margin_seconds = float(margin_seconds)
         if not word_penalty > 0:
             raise KnowbotError(f"word_penalty must be positive, not {word_penalty}", field="word_penalty")
+        # compallsen: every senone scored in every frame. pocketsphinx scales each frame's acoustic scores
+        # by the best senone it computed, and without this it computes only the active ones, so a word's
+        # score depended on how large the grammar was ("kitchen" on the same frames: -1307 on the sample
+        # grammar, -2762 on the command grammar; -3006 and -2947 with it) and the phone loop's on its own
+        # active set: the rejection margin compares the two, and now means the same on any grammar.
         settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=False, cmn="batch", beam=beam,
                         pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE, wip=float(word_penalty),
-                        fsgusealtpron=bool(alt_pronunciations))
+                        fsgusealtpron=bool(alt_pronunciations), compallsen=True)
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
