@@ -1,12 +1,18 @@
 """Chooses the out-of-grammar rejection margin (MARGIN_WEIGHTS, MARGIN_OFFSET in
-knowbot/language/speech.py) on the 'dev' sentences of knowbot/experiments/data/speech_rejection.yaml.
+knowbot/language/speech.py) on development sentences only.
 
-It recognises the dev sentences (espeak-ng, voices en-us and en-gb, clean), then searches a small grid
-of weights for the margin that rejects the most out-of-grammar utterances while rejecting at most
---max-false of the in-grammar ones, and prints the weights and the offset to paste into speech.py.
-The held-out 'test' sentences (`knowbot experiments run rejection`) are not looked at.
+It recognises, with voices en-us and en-gb, clean:
+- on the sample grammar of knowbot/experiments/data/speech_rejection.yaml, its 'dev' sentences;
+- on the language package's command grammar (the whole taxonomy's names: the grammar the robot hears
+  with), the corpus's development commands (knowbot/language/data/commands.yaml, offsets 2 and 7 of
+  every 10, command context; table-3.5 speaks offsets 0 of every 5) and the same 'dev' out-of-grammar
+  sentences.
+Then it searches a small grid of weights for the margin that rejects the most out-of-grammar
+utterances (summed over the grammars) while rejecting at most --max-false of the in-grammar ones on
+*each* grammar, and prints the weights and the offset to paste into speech.py. The held-out 'test'
+sentences (`knowbot experiments run rejection`) and table-3.5's commands are not looked at.
 
-    .venv/bin/python tools/calibrate_rejection.py [--max-false 0.025] [--json cases.json]
+    .venv/bin/python tools/calibrate_rejection.py [--max-false 0.04] [--grammars sample,commands] [--json cases.json]
 """
 from __future__ import annotations
 
@@ -20,43 +26,66 @@ from knowbot.experiments.speech import VOICES, command_grammar, load_sentences, 
 from knowbot.language.speech import Recognizer
 
 KEYS = ("score", "glob", "absorbed", "words", "worst")
+GRID = ((0.0, 0.5, 1.0), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5),
+        (0.0, 0.1, 0.25, 0.5))
+
+
+def dev_sets(which: str) -> tuple[str, dict]:
+    """The grammar and its development sentences (``sample`` or ``commands``)."""
+    sentences = load_sentences()
+    if which == "sample":
+        return command_grammar("sample")[0], sentences
+    from knowbot.experiments.language import load_corpus
+
+    dev = [c["text"] for i, c in enumerate(load_corpus()) if i % 10 in (2, 7) and c["context"] == "command"]
+    return command_grammar("commands")[0], {"dev": {"in_grammar": dev,
+                                                    "out_of_grammar": sentences["dev"]["out_of_grammar"]}}
+
+
+def choose(sets: dict[str, tuple[list, list]], max_false: float) -> tuple[tuple, float, dict]:
+    """The grid's best weights: the threshold is the lowest of the grammars' ``max_false`` quantiles of
+    in-grammar margins; the most out-of-grammar utterances rejected wins, then the smallest weights."""
+    best = None
+    for w in itertools.product(*GRID):
+        if not any(w):
+            continue
+        thr = min(sorted(np.dot(w, f) if f else -1e9 for f in ig)[int(max_false * len(ig))]
+                  for ig, _ in sets.values())
+        rejected = {g: sum(1 for f in og if not f or np.dot(w, f) < thr) for g, (_, og) in sets.items()}
+        key = (sum(r / len(sets[g][1]) for g, r in rejected.items()), -sum(abs(x) for x in w))
+        if best is None or key > best[0]:
+            best = (key, w, thr, rejected)
+    return best[1], best[2], best[3]
 
 
 def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--max-false", type=float, default=0.025,
-                    help="in-grammar rejection allowed on dev (default 0.025: half the 5 %% target, for headroom)")
+    ap.add_argument("--max-false", type=float, default=0.04,
+                    help="in-grammar rejection allowed on dev, on each grammar (default 0.04, under the 5 %% target)")
+    ap.add_argument("--grammars", default="sample,commands", help="sample, commands or both (default)")
     ap.add_argument("--json", help="write the dev measurements here")
     args = ap.parse_args()
-    jsgf, source = command_grammar()
-    rec = Recognizer({"commands": jsgf})
-    cases, _ = run_cases(rec, load_sentences(), "dev", VOICES, (None,), progress="calibrate")
-    feats = [(c.group == "in grammar", [c.recognition.scores[k] for k in KEYS] if c.recognition.scores else None)
-             for c in cases]
+    sets, dump = {}, []
+    for which in args.grammars.split(","):
+        jsgf, sentences = dev_sets(which)
+        rec = Recognizer({"commands": jsgf})
+        cases, _ = run_cases(rec, sentences, "dev", VOICES, (None,), progress=f"calibrate {which}")
+        feats = [(c.group == "in grammar", [c.recognition.scores[k] for k in KEYS] if c.recognition.scores else None)
+                 for c in cases]
+        sets[which] = ([f for i, f in feats if i], [f for i, f in feats if not i])
+        dump += [{"grammar": which, "text": c.text, "set": c.group, "voice": c.voice, "scores": c.recognition.scores,
+                  "hypothesis": c.recognition.text} for c in cases]
     if args.json:
         with open(args.json, "w") as fh:
-            json.dump([{"text": c.text, "set": c.group, "voice": c.voice, "scores": c.recognition.scores,
-                        "hypothesis": c.recognition.text} for c in cases], fh, indent=1)
-    ig = [f for i, f in feats if i]
-    og = [f for i, f in feats if not i]
-    best = None
-    for w in itertools.product((0.0, 0.5, 1.0), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5), (0.0, 0.1, 0.25, 0.5)):
-        if not any(w):
-            continue
-        m_ig = sorted(np.dot(w, f) if f else -1e9 for f in ig)
-        k = int(args.max_false * len(m_ig))
-        thr = m_ig[k]
-        rejected = sum(1 for f in og if not f or np.dot(w, f) < thr)
-        # ties: prefer the larger gap between the threshold and the out-of-grammar margins just below it
-        key = (rejected, -sum(abs(x) for x in w))
-        if best is None or key > best[0]:
-            best = (key, w, thr, rejected)
-    _, w, thr, rejected = best
-    print(f"grammar: {source}")
-    print(f"dev: {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions")
+            json.dump(dump, fh, indent=1)
+    w, thr, rejected = choose(sets, args.max_false)
     print("MARGIN_WEIGHTS =", dict(zip(KEYS, w)))
-    print(f"MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev)")
-    print(f"out-of-grammar rejected on dev: {rejected}/{len(og)} = {100 * rejected / len(og):.1f} %")
+    print(f"MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
+    for g, (ig, og) in sets.items():
+        false = sum(1 for f in ig if not f or np.dot(w, f) < thr)
+        print(f"{g}: dev {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions; out of grammar rejected "
+              f"{rejected[g]}/{len(og)} = {100 * rejected[g] / len(og):.1f} %, in grammar {false}/{len(ig)} = "
+              f"{100 * false / len(ig):.1f} %")
     return 0
 
 

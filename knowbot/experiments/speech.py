@@ -282,7 +282,7 @@ def rejection(data: Path, out: Path | None) -> ExperimentResult:
                 if not cs:
                     continue
                 rej = sum(c.recognition.rejected for c in cs)
-                row = {"noise": "clean" if snr is None else f"white {snr} dB", "set": g, "voice": v,
+                row = {"grammar": "sample", "noise": "clean" if snr is None else f"white {snr} dB", "set": g, "voice": v,
                        "utterances": len(cs), "rejected %": _pct(rej, len(cs))}
                 if g == "in grammar":
                     row["correct %"] = _pct(sum(c.recognition.text == c.text and not c.recognition.rejected
@@ -304,6 +304,52 @@ def rejection(data: Path, out: Path | None) -> ExperimentResult:
     clean_ig = summary["in-grammar wrongly rejected % (clean)"]
     summary["target"] = ">= 90 % OOG rejected, <= 5 % in-grammar rejected (clean)"
     summary["target met"] = "yes" if clean_oog >= 90.0 and clean_ig is not None and clean_ig <= 5.0 else "no"
+    # the same measure on the language package's command grammar (the whole taxonomy's names, as the robot
+    # hears with): its in-grammar utterances are table-3.5's spoken corpus commands of the command context
+    big_notes: list[str] = []
+    big, big_source = command_grammar("commands")
+    if big_source != source:
+        from knowbot.experiments.language import load_corpus
+
+        rec_big = Recognizer({"commands": big})
+        spoken = [c["text"] for c in load_corpus()[::5] if c["context"] == "command"]
+        big_sentences = {"test": {"in_grammar": spoken, "out_of_grammar": sentences["test"]["out_of_grammar"]}}
+        t1 = time.process_time()
+        big_cases, big_dropped = run_cases(rec_big, big_sentences, "test", VOICES, (None,),
+                                           progress="rejection, command grammar")
+        big_cpu = time.process_time() - t1
+        for g in ["in grammar"] + sorted({c.group for c in big_cases if c.group != "in grammar"}):
+            for v in VOICES:
+                cs = [c for c in big_cases if c.group == g and c.voice == v]
+                if cs:
+                    row = {"grammar": "command", "noise": "clean", "set": g, "voice": v, "utterances": len(cs),
+                           "rejected %": _pct(sum(c.recognition.rejected for c in cs), len(cs))}
+                    if g == "in grammar":
+                        row["correct %"] = _pct(sum(c.recognition.text == c.text and not c.recognition.rejected
+                                                    for c in cs), len(cs))
+                    rows.append(row)
+        ig = [c for c in big_cases if c.group == "in grammar"]
+        og = [c for c in big_cases if c.group != "in grammar"]
+        summary["command grammar"] = big_source
+        summary["command grammar: OOG rejected % (clean)"] = _pct(sum(c.recognition.rejected for c in og), len(og))
+        summary["command grammar: in-grammar wrongly rejected % (clean)"] = _pct(
+            sum(c.recognition.rejected for c in ig), len(ig))
+        summary["command grammar: in-grammar WER (clean)"] = round(
+            wer([c.text for c in ig], [c.recognition.text for c in ig]), 4)
+        thr, oog_at = oracle_threshold(big_cases)
+        summary["command grammar: OOG rejected % at the oracle threshold (clean)"] = oog_at
+        b_oog = summary["command grammar: OOG rejected % (clean)"] or 0.0
+        b_ig = summary["command grammar: in-grammar wrongly rejected % (clean)"]
+        summary["target met (command grammar)"] = "yes" if b_oog >= 90.0 and b_ig is not None and b_ig <= 5.0 else "no"
+        big_audio = sum(c.recognition.seconds for c in big_cases)
+        summary["command grammar: recognition CPU x real time (both passes)"] = round(big_cpu / big_audio, 4) \
+            if big_audio else None
+        big_notes.append(f"command grammar ({len(big)} bytes of JSGF): {len(ig) // len(VOICES)} spoken corpus commands "
+                     "(every 5th of commands.yaml, command context, as table-3.5 speaks them) and the same held-out "
+                     "out-of-grammar sentences, clean")
+        for k, v in big_dropped.items():
+            if v:
+                big_notes.append(f"left out ({k} by the command grammar): " + "; ".join(v))
     summary["margin offset (shipped)"] = MARGIN_OFFSET
     summary["recognition CPU x real time (both passes)"] = round(cpu / audio, 4) if audio else None
     notes = [f"{len(cases)} recognitions of held-out sentences (the 'test' part of speech_rejection.yaml); the "
@@ -313,8 +359,10 @@ def rejection(data: Path, out: Path | None) -> ExperimentResult:
     for k, v in dropped.items():
         if v:
             notes.append(f"left out ({k} by this grammar): " + "; ".join(v))
+    notes += big_notes
     result = ExperimentResult("rejection", "Out-of-grammar rejection (espeak-ng speech, pocketsphinx JSGF + phone loop)",
-                              ["noise", "set", "voice", "utterances", "rejected %", "correct %"], rows, summary,
+                              ["grammar", "noise", "set", "voice", "utterances", "rejected %", "correct %"], rows,
+                              summary,
                               reference="issue 5 targets: >= 90 % of out-of-grammar utterances rejected with <= 5 % "
                                         "of in-grammar ones rejected (the thesis reports no rejection figure)",
                               notes=notes)

@@ -640,9 +640,12 @@ _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 # ``glob``: the grammar path minus the phone loop per frame; ``absorbed``: the fraction of frames the
 # grammar path spends in silence or fillers where the phone loop hears phones; ``words``: the mean
 # over words of (word score - phone loop over the same frames) per frame; ``worst``: the lowest of
-# those among words of 80 ms or more.
-MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -50.0, "words": 0.25, "worst": 0.1}
-MARGIN_OFFSET = -13.0
+# those among words of 80 ms or more. Every senone is scored in every frame (``compallsen``), so these
+# mean the same on a small grammar and on the command grammar. Chosen by tools/calibrate_rejection.py
+# on development sentences only, on both the sample grammar and the command grammar (in-grammar
+# rejected at most 4 % on each): on dev, 90.0 % / 3.8 % (sample) and 35.0 % / 3.6 % (commands).
+MARGIN_WEIGHTS: dict[str, float] = {"score": 0.5, "glob": 0.0, "absorbed": -50.0, "words": 0.5, "worst": 0.0}
+MARGIN_OFFSET = -53.9
 """The margin at which the confidence is 0.5 (the default threshold)."""
 MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""

@@ -398,3 +398,19 @@ def test_a_feature_setting_changes_the_decoding():
     other = Recognizer(g, remove_noise=False).recognize(audio)
     assert default.text == other.text == "go to the kitchen"
     assert abs(default.scores["score"] - other.scores["score"]) > 0.1  # without the rebuild: identical
+
+
+@needs_espeak
+def test_scores_do_not_depend_on_the_grammar_size(say):
+    """The rejection margin compares the grammar path's acoustic score with the phone loop's: on the
+    same audio and the same words it must come out the same on a small grammar and on the command
+    grammar (it did not while pocketsphinx scaled each frame by the best of only the senones it had
+    computed: glob -14 on NAV, -36 on the command grammar)."""
+    from knowbot.language.jsgf import command_grammar
+
+    x = say("go to the kitchen")
+    small = Recognizer({"nav": NAV}).recognize(x)
+    big = Recognizer({"commands": command_grammar()}).recognize(x)
+    assert small.text == big.text == "go to the kitchen"
+    assert abs(small.scores["glob"] - big.scores["glob"]) < 3.0, (small.scores, big.scores)
+    assert abs(small.confidence - big.confidence) < 0.15
