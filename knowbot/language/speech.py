@@ -999,6 +999,10 @@ class Recognizer:
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
         x = _with_noise_floor(x, self.noise_floor)
+        if not _loud_frames(x, len(x) // (SAMPLE_RATE // 100) + 1).any():
+            # steady noise (a fan, white noise): the margin is measured where sound rises over the noise,
+            # and here nothing does; the grammar path would be all filler around a forced short word
+            return reject("out of grammar: steady noise, nothing rises 6 dB above it")
         x, offset = _trim(x, self.margin_seconds)
         hyp, nfr, segs = self._decode(x, name)
         if hyp is None:

@@ -408,9 +408,21 @@ def test_scores_do_not_depend_on_the_grammar_size(say):
     computed: glob -14 on NAV, -36 on the command grammar)."""
     from knowbot.language.jsgf import command_grammar
 
-    x = say("go to the kitchen")
+    pad = np.zeros(4000, np.int16)  # 0.25 s of silence either side, as the experiments have
+    x = np.concatenate([pad, say("go to the kitchen"), pad])
     small = Recognizer({"nav": NAV}).recognize(x)
     big = Recognizer({"commands": command_grammar()}).recognize(x)
     assert small.text == big.text == "go to the kitchen"
     assert abs(small.scores["glob"] - big.scores["glob"]) < 3.0, (small.scores, big.scores)
     assert abs(small.confidence - big.confidence) < 0.15
+
+
+def test_steady_noise_is_rejected_on_the_command_grammar():
+    """White noise has no frame above its own level: it is not heard as a command (on the command
+    grammar it was "move" at confidence 0.99 once the margin weighed the per-frame score)."""
+    from knowbot.language.jsgf import command_grammar
+
+    r = Recognizer({"commands": command_grammar()})
+    noise = np.random.default_rng(0).normal(0, 3000, 16000).astype(np.int16)
+    out = r.recognize(noise)
+    assert out.rejected and out.reason.startswith("out of grammar") and "noise" in out.reason
