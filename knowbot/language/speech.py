@@ -1,9 +1,11 @@
 """Speech in and out, offline: recognition with pocketsphinx on JSGF grammars, synthesis with espeak-ng.
 
 Recognition (:class:`Recognizer`) decodes an utterance on the active JSGF grammar, then measures how
-well the grammar explains the audio against an unconstrained phone loop run on the same audio, so an
-utterance outside the grammar (which a grammar search always forces onto some sentence of the
-grammar) is *rejected* with a reason instead of being taken for a command. Longer recordings and
+well the grammar's path explains the audio: its acoustic scores per frame, which pocketsphinx gives
+relative to the best of all the acoustic model's states in each frame (an unconstrained reference;
+optionally an unconstrained phone loop run on the same audio), so an utterance outside the grammar
+(which a grammar search always forces onto some sentence of the grammar) is *rejected* with a reason
+instead of being taken for a command. Longer recordings and
 streams are split into utterances by pocketsphinx's voice-activity endpointer
 (:func:`split_utterances`, :meth:`Recognizer.recognize_stream`).
 
@@ -589,7 +591,8 @@ def _speech_seconds(x: np.ndarray) -> float:
 @dataclass(frozen=True)
 class Word:
     """A recognised word: times in seconds from the start of the utterance, and its acoustic score
-    per frame against the phone loop over the same frames (0 = as good as unconstrained phones)."""
+    per frame relative to each frame's best senone (minus the phone loop's over the same frames when
+    the recogniser runs one; 0 = as good as the unconstrained reference)."""
     text: str
     start: float
     end: float
@@ -634,18 +637,19 @@ class Recognition:
 
 _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 
-# The rejection margin: a weighted sum of per-frame measurements (pocketsphinx's log-score units,
-# base 1.0001 after its 10-bit shift), measured on espeak-ng speech by ``knowbot experiments run
-# rejection`` (see README, Speech). ``score``: the grammar path's acoustic score per frame;
-# ``glob``: the grammar path minus the phone loop per frame; ``absorbed``: the fraction of frames the
-# grammar path spends in silence or fillers where the phone loop hears phones; ``words``: the mean
-# over words of (word score - phone loop over the same frames) per frame; ``worst``: the lowest of
-# those among words of 80 ms or more. Every senone is scored in every frame (``compallsen``), so these
-# mean the same on a small grammar and on the command grammar. Chosen by tools/calibrate_rejection.py
-# on development sentences only, on both the sample grammar and the command grammar (in-grammar
-# rejected at most 4 % on each): on dev, 90.0 % / 3.8 % (sample) and 35.0 % / 3.6 % (commands).
-MARGIN_WEIGHTS: dict[str, float] = {"score": 0.5, "glob": 0.0, "absorbed": -50.0, "words": 0.5, "worst": 0.0}
-MARGIN_OFFSET = -53.9
+# The rejection margin: a weighted sum of per-frame measurements over the speech (pocketsphinx's
+# log-score units, base 1.0001 after its 10-bit shift; every senone is scored in every frame,
+# ``compallsen``, so a frame's scores are relative to its best senone whatever the grammar's size).
+# ``score``: the grammar path's acoustic score per frame; ``glob``: the same minus the phone loop's
+# (equal to ``score`` without the phone loop, the default); ``absorbed``: the fraction of loud frames
+# the grammar path spends in silence or fillers; ``words``: the mean over words of the word's score
+# per frame (minus the phone loop's over the same frames); ``worst``: the lowest of those among words
+# of 80 ms or more. Chosen by tools/calibrate_rejection.py on development sentences only, on both the
+# sample grammar and the command grammar (in-grammar rejected at most 4 % on each): on dev, 90.0 % of
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 43.3 % with 3.6 %
+# (command grammar).
+MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -50.0, "words": 0.5, "worst": 0.0}
+MARGIN_OFFSET = -78.9
 """The margin at which the confidence is 0.5 (the default threshold)."""
 MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""
@@ -666,6 +670,17 @@ experiment speaks offsets 0 of every 5): on espeak-ng speech the grammar search 
 pronunciations of function words ("the" as DH IY, "a" as EY) let it swap them. Word error rate on those
 52 development commands with the speech grammar as shipped, en-us / en-gb (``tools/word_penalty_dev.py``):
 0.254 / 0.492 with pocketsphinx's defaults, 0.152 / 0.406 with these."""
+
+
+PHONE_PENALTY = 0.5
+"""pocketsphinx's phone insertion probability (its default is 1.0). With ``GAUSSIANS`` 8, chosen on the
+same development commands as ``WORD_PENALTY`` (tools/word_penalty_dev.py; table-3.5's commands are not
+among them): WER en-us / en-gb 0.131 / 0.414 with pip 1.0 and topn 4, 0.135 / 0.344 with pip 0.5,
+0.131 / 0.316 with pip 0.5 and topn 8 (pip 0.25: 0.160 / 0.344, 0.7: 0.127 / 0.357)."""
+
+GAUSSIANS = 8
+"""Gaussians scored per codebook in each frame (pocketsphinx's ``topn``, default 4): see
+``PHONE_PENALTY``; 16 gave 0.139 / 0.311 at twice the cost."""
 
 
 def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
@@ -734,6 +749,13 @@ class Recognizer:
             ``"pocketsphinx"``, pocketsphinx's own conversion (``add_jsgf_string``), several times
             slower on large grammars.
         arc_weighting: the minimal network's arc probabilities (``knowbot.language.fsg.WEIGHTINGS``).
+        phone_penalty: pocketsphinx's phone insertion probability ``pip`` (``PHONE_PENALTY``).
+        gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``).
+        max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (3000).
+        phone_loop: also decode each utterance with an unconstrained phone loop and measure the
+            grammar's words against it (off by default: with every senone scored in every frame the
+            scores are already relative to each frame's best senone, and on the development sentences
+            the margin rejected as well without it; it costs a second pass).
         config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
 
     Raises:
@@ -744,7 +766,9 @@ class Recognizer:
                  max_seconds: float = 60.0, beam: float = 1e-60, word_beam: float = 1e-40,
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
-                 network: str = "minimal", arc_weighting: str = "uniform", **config: Any) -> None:
+                 network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
+                 gaussians: int = GAUSSIANS, max_hmms: int = 3000, phone_loop: bool = False,
+                 **config: Any) -> None:
         from pocketsphinx import Decoder
 
         if network not in ("minimal", "pocketsphinx"):
@@ -754,6 +778,12 @@ class Recognizer:
                                field="arc_weighting")
         self.network = network
         self.arc_weighting = arc_weighting
+        self.phone_loop = bool(phone_loop)
+        if not 0 < phone_penalty <= 1:
+            raise KnowbotError(f"phone_penalty must be in (0, 1], not {phone_penalty}", field="phone_penalty")
+        if not 1 <= int(gaussians) <= 64 or not int(max_hmms) >= 100:
+            raise KnowbotError(f"gaussians must be 1..64 and max_hmms >= 100, not {gaussians}, {max_hmms}",
+                               field="gaussians")
 
         if not 0.0 <= threshold <= 1.0:
             raise KnowbotError(f"threshold must be 0..1, not {threshold}", field="threshold")
@@ -777,7 +807,8 @@ class Recognizer:
         # active set: the rejection margin compares the two, and now means the same on any grammar.
         settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=False, cmn="batch", beam=beam,
                         pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE, wip=float(word_penalty),
-                        fsgusealtpron=bool(alt_pronunciations), compallsen=True)
+                        fsgusealtpron=bool(alt_pronunciations), compallsen=True, pip=float(phone_penalty),
+                        topn=int(gaussians), maxhmmpf=int(max_hmms))
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
@@ -998,20 +1029,25 @@ class Recognizer:
                           "split the recording (recognize_stream, `knowbot listen --stream`)")
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
-        x = _with_noise_floor(x, self.noise_floor)
-        if not _loud_frames(x, len(x) // (SAMPLE_RATE // 100) + 1).any():
+        # silence (under the noise floor) either side, so the decoder sees margin_seconds of it around the
+        # speech even when the input has none (a file cut at the first and last word): _trim cuts the rest
+        if not _loud_frames(_with_noise_floor(x, self.noise_floor), len(x) // (SAMPLE_RATE // 100) + 1).any():
             # steady noise (a fan, white noise): the margin is measured where sound rises over the noise,
             # and here nothing does; the grammar path would be all filler around a forced short word
             return reject("out of grammar: steady noise, nothing rises 6 dB above it")
+        pad = np.zeros(int(self.margin_seconds * SAMPLE_RATE), np.int16)
+        x = _with_noise_floor(np.concatenate([pad, x, pad]), self.noise_floor)
         x, offset = _trim(x, self.margin_seconds)
+        offset -= len(pad) / SAMPLE_RATE
         hyp, nfr, segs = self._decode(x, name)
         if hyp is None:
             return reject("out of grammar: no sentence of the grammar fits the audio")
-        words = tuple(Word(_strip_alt(w), offset + s / self._frate, offset + (e + 1) / self._frate, 0.0)
+        words = tuple(Word(_strip_alt(w), min(seconds, max(0.0, offset + s / self._frate)),
+                           min(seconds, max(0.0, offset + (e + 1) / self._frate)), 0.0)
                       for w, s, e, _ in segs if not _FILLER.match(w))
         if not words:
             return reject("no speech: the grammar path is all silence")
-        _, _, phone_segs = self._decode(x, PHONE_LOOP)
+        phone_segs = self._decode(x, PHONE_LOOP)[2] if self.phone_loop else []
         if self._active is not None:
             self._decoder.activate_search(self._active)
         scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs, _loud_frames(x, nfr))
@@ -1026,6 +1062,9 @@ class Recognizer:
     def _decode(self, x: np.ndarray, search: str) -> tuple[tuple[str, float] | None, int, list]:
         d = self._decoder
         d.activate_search(search)
+        # a fresh front end for every utterance: its noise estimate carried over from the previous one, so
+        # the same audio scored differently as the first utterance and later (margin -67.4, then -65.8)
+        d.reinit_feat()
         d.start_utt()
         d.process_raw(x.tobytes(), False, True)
         d.end_utt()
@@ -1069,7 +1108,8 @@ def _loud_frames(x: np.ndarray, n: int) -> np.ndarray:
 
 def _measure(score: float, nfr: int, segs: list, phone_segs: list,
              loud: np.ndarray) -> tuple[dict[str, float], list[float]]:
-    """Per-frame measurements of the grammar path against the phone loop (see ``MARGIN_WEIGHTS``),
+    """Per-frame measurements of the grammar path, against the phone loop when there is one
+    (``phone_segs``; see ``MARGIN_WEIGHTS``),
     over the speech region: from the first loud frame to the last (:func:`_loud_frames`), so that
     silence before and after the utterance (however much the endpointer or the file leaves) does
     not dilute them."""

@@ -63,11 +63,11 @@ def test_round_trip(rec, say, text, voice):
 
 @needs_espeak
 def test_results_are_reproducible(rec, say):
-    # pocketsphinx keeps a little state between utterances: the scores may move by a fraction of a percent
+    # a fresh front end for every utterance: the same audio scores the same whatever came before
     a, b = rec.recognize(say("go to the office"), grammar="nav"), rec.recognize(say("go to the office"), grammar="nav")
     assert (a.text, a.rejected) == (b.text, b.rejected)
-    assert a.confidence == pytest.approx(b.confidence, abs=0.01)
-    assert Recognizer.margin(a.scores) == pytest.approx(Recognizer.margin(b.scores), abs=0.2)
+    assert a.confidence == pytest.approx(b.confidence, abs=1e-9)
+    assert Recognizer.margin(a.scores) == pytest.approx(Recognizer.margin(b.scores), abs=1e-9)
 
 
 @needs_espeak
@@ -402,17 +402,18 @@ def test_a_feature_setting_changes_the_decoding():
 
 @needs_espeak
 def test_scores_do_not_depend_on_the_grammar_size(say):
-    """The rejection margin compares the grammar path's acoustic score with the phone loop's: on the
-    same audio and the same words it must come out the same on a small grammar and on the command
-    grammar (it did not while pocketsphinx scaled each frame by the best of only the senones it had
-    computed: glob -14 on NAV, -36 on the command grammar)."""
+    """The rejection margin is built on the grammar path's acoustic scores: the same words on the same
+    audio must score the same on a one-sentence grammar and on the command grammar (they did not while
+    pocketsphinx scaled each frame by the best of only the senones it had computed: glob -10 on the
+    small grammar, -47 on the command grammar)."""
     from knowbot.language.jsgf import command_grammar
 
-    pad = np.zeros(4000, np.int16)  # 0.25 s of silence either side, as the experiments have
-    x = np.concatenate([pad, say("go to the kitchen"), pad])
-    small = Recognizer({"nav": NAV}).recognize(x)
+    x = say("find the fire extinguisher near the emergency door")
     big = Recognizer({"commands": command_grammar()}).recognize(x)
-    assert small.text == big.text == "go to the kitchen"
+    assert big.text
+    one = f"#JSGF V1.0; grammar one; public <s> = {big.text} | stop;"
+    small = Recognizer({"one": one}).recognize(x)
+    assert small.text == big.text
     assert abs(small.scores["glob"] - big.scores["glob"]) < 3.0, (small.scores, big.scores)
     assert abs(small.confidence - big.confidence) < 0.15
 
