@@ -26,8 +26,10 @@ from knowbot.experiments.speech import VOICES, command_grammar, load_sentences, 
 from knowbot.language.speech import Recognizer
 
 KEYS = ("score", "glob", "absorbed", "words", "worst")
-GRID = ((0.0, 0.5, 1.0), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5),
-        (0.0, 0.1, 0.25, 0.5))
+# the raw per-frame score ("score") is left out (weight 0): it falls with the noise level, and a margin
+# leaning on it, chosen on clean dev sentences, rejected every in-grammar command of the rejection
+# experiment at 10 dB SNR; the others are measured against the phone loop over the same audio
+GRID = ((0.0,), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5), (0.0, 0.1, 0.25, 0.5))
 
 
 def dev_sets(which: str) -> tuple[str, dict]:

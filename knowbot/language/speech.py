@@ -641,15 +641,16 @@ _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 # log-score units, base 1.0001 after its 10-bit shift; every senone is scored in every frame,
 # ``compallsen``, so a frame's scores are relative to its best senone whatever the grammar's size).
 # ``score``: the grammar path's acoustic score per frame; ``glob``: the same minus the phone loop's
-# (equal to ``score`` without the phone loop, the default); ``absorbed``: the fraction of loud frames
+# (equal to ``score`` without the phone loop); ``absorbed``: the fraction of loud frames
 # the grammar path spends in silence or fillers; ``words``: the mean over words of the word's score
 # per frame (minus the phone loop's over the same frames); ``worst``: the lowest of those among words
 # of 80 ms or more. Chosen by tools/calibrate_rejection.py on development sentences only, on both the
-# sample grammar and the command grammar (in-grammar rejected at most 4 % on each): on dev, 90.0 % of
-# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 43.3 % with 3.6 %
-# (command grammar).
-MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -50.0, "words": 0.5, "worst": 0.0}
-MARGIN_OFFSET = -78.9
+# sample grammar and the command grammar (in-grammar rejected at most 4 % on each), with the phone
+# loop and without the raw ``score`` (it falls with the noise level): on dev, 89.0 % of
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 40.0 % with
+# 3.6 % (command grammar).
+MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -200.0, "words": 0.5, "worst": 0.1}
+MARGIN_OFFSET = -40.8
 """The margin at which the confidence is 0.5 (the default threshold)."""
 MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""
@@ -753,9 +754,10 @@ class Recognizer:
         gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``).
         max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (3000).
         phone_loop: also decode each utterance with an unconstrained phone loop and measure the
-            grammar's words against it (off by default: with every senone scored in every frame the
-            scores are already relative to each frame's best senone, and on the development sentences
-            the margin rejected as well without it; it costs a second pass).
+            grammar's words against it (default). Without it the scores are relative to each frame's
+            best senone only: one pass instead of two and as good on clean development sentences, but
+            in noise nearly every command is rejected (at 10 dB SNR 93.8 % of the rejection
+            experiment's in-grammar utterances), as the margin is calibrated with the phone loop.
         config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
 
     Raises:
@@ -767,7 +769,7 @@ class Recognizer:
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
-                 gaussians: int = GAUSSIANS, max_hmms: int = 3000, phone_loop: bool = False,
+                 gaussians: int = GAUSSIANS, max_hmms: int = 3000, phone_loop: bool = True,
                  **config: Any) -> None:
         from pocketsphinx import Decoder
 
@@ -1031,14 +1033,21 @@ class Recognizer:
             return reject("no speech (silence)")
         # silence (under the noise floor) either side, so the decoder sees margin_seconds of it around the
         # speech even when the input has none (a file cut at the first and last word): _trim cuts the rest
-        if not _loud_frames(_with_noise_floor(x, self.noise_floor), len(x) // (SAMPLE_RATE // 100) + 1).any():
+        hop = SAMPLE_RATE // 100
+        loud = np.flatnonzero(_loud_frames(_with_noise_floor(x, self.noise_floor), len(x) // hop + 1))
+        if len(loud) == 0:
             # steady noise (a fan, white noise): the margin is measured where sound rises over the noise,
             # and here nothing does; the grammar path would be all filler around a forced short word
             return reject("out of grammar: steady noise, nothing rises 6 dB above it")
-        pad = np.zeros(int(self.margin_seconds * SAMPLE_RATE), np.int16)
-        x = _with_noise_floor(np.concatenate([pad, x, pad]), self.noise_floor)
+        # silence (under the noise floor) added where the input has less than margin_seconds of it before
+        # or after the speech (a file cut at the first and last word), so the decoder always sees some
+        m = int(self.margin_seconds * SAMPLE_RATE)
+        before = max(0, m - int(loud[0]) * hop)
+        after = max(0, m - (len(x) - min(len(x), int(loud[-1]) * hop + 400)))
+        x = _with_noise_floor(np.concatenate([np.zeros(before, np.int16), x, np.zeros(after, np.int16)]),
+                              self.noise_floor)
         x, offset = _trim(x, self.margin_seconds)
-        offset -= len(pad) / SAMPLE_RATE
+        offset -= before / SAMPLE_RATE
         hyp, nfr, segs = self._decode(x, name)
         if hyp is None:
             return reject("out of grammar: no sentence of the grammar fits the audio")
