@@ -1,7 +1,8 @@
 """Word error rate of the speech grammar on the corpus's development commands (offsets 2 and 7 of every
 10 of knowbot/language/data/commands.yaml; table-3.5 speaks offsets 0 of every 5), with the shipped
-recogniser settings (WORD_PENALTY, no alternative pronunciations) and with pocketsphinx's defaults
-(word insertion probability 0.65, alternative pronunciations): the figures in WORD_PENALTY's docstring.
+recogniser settings (WORD_PENALTY, PHONE_PENALTY, GAUSSIANS, no alternative pronunciations) and with
+pocketsphinx's defaults for those (word insertion probability 0.65, phone insertion probability 1,
+4 Gaussians, alternative pronunciations): the figures in WORD_PENALTY's and PHONE_PENALTY's docstrings.
 
     .venv/bin/python tools/word_penalty_dev.py
 """
@@ -33,7 +34,8 @@ def main() -> int:
     lexicon = corpus_lexicon(commands)
     dev = [c for i, c in enumerate(commands) if i % 10 in (2, 7)]
     contexts = sorted({c["context"] for c in dev})
-    for label, kw in (("shipped", {}), ("pocketsphinx defaults", dict(word_penalty=0.65, alt_pronunciations=True))):
+    for label, kw in (("shipped", {}), ("pocketsphinx defaults", dict(word_penalty=0.65, alt_pronunciations=True,
+                                                                        phone_penalty=1.0, gaussians=4))):
         rec = Recognizer({ctx: to_jsgf(lexicon, active_grammars([ctx] if ctx != "command" else []), name=ctx)
                           for ctx in contexts}, **kw)
         for voice in ("en-us", "en-gb"):

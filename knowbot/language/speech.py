@@ -670,14 +670,17 @@ experiment speaks offsets 0 of every 5): on espeak-ng speech the grammar search 
 ("look for the" heard as "look at the", "the cup at a keys"), and the dictionary's alternative
 pronunciations of function words ("the" as DH IY, "a" as EY) let it swap them. Word error rate on those
 52 development commands with the speech grammar as shipped, en-us / en-gb (``tools/word_penalty_dev.py``):
-0.254 / 0.492 with pocketsphinx's defaults, 0.152 / 0.406 with these."""
+0.254 / 0.492 with pocketsphinx's defaults, 0.152 / 0.406 with these (then; for the settings shipped now
+see ``PHONE_PENALTY``)."""
 
 
 PHONE_PENALTY = 0.5
 """pocketsphinx's phone insertion probability (its default is 1.0). With ``GAUSSIANS`` 8, chosen on the
-same development commands as ``WORD_PENALTY`` (tools/word_penalty_dev.py; table-3.5's commands are not
-among them): WER en-us / en-gb 0.131 / 0.414 with pip 1.0 and topn 4, 0.135 / 0.344 with pip 0.5,
-0.131 / 0.316 with pip 0.5 and topn 8 (pip 0.25: 0.160 / 0.344, 0.7: 0.127 / 0.357)."""
+same development commands as ``WORD_PENALTY`` (the grammar of tools/word_penalty_dev.py; table-3.5's
+commands are not among them), with the minimal network and ``compallsen`` but before the front end was
+reset for every utterance: WER en-us / en-gb 0.131 / 0.414 with pip 1.0 and topn 4, 0.135 / 0.344 with
+pip 0.5, 0.131 / 0.316 with pip 0.5 and topn 8 (pip 0.25: 0.160 / 0.344, 0.7: 0.127 / 0.357). With
+everything as shipped, ``tools/word_penalty_dev.py``: 0.139 / 0.344."""
 
 GAUSSIANS = 8
 """Gaussians scored per codebook in each frame (pocketsphinx's ``topn``, default 4): see

@@ -124,6 +124,16 @@ def test_decoder_settings_are_the_ones_given():
     assert r2._decoder.config["fsgusealtpron"] is True and abs(r2._decoder.config["wip"] - 0.65) < 1e-9
     with pytest.raises(KnowbotError, match="word_penalty"):
         Recognizer(g, word_penalty=0)
+    # every senone scored (scores comparable across grammars), pip, topn, maxhmmpf as documented
+    assert d["compallsen"] is True and abs(d["pip"] - 0.5) < 1e-9 and d["topn"] == 8 and d["maxhmmpf"] == 3000
+    r3 = Recognizer(g, phone_penalty=1.0, gaussians=4, max_hmms=10000)
+    c3 = r3._decoder.config
+    assert abs(c3["pip"] - 1.0) < 1e-9 and c3["topn"] == 4 and c3["maxhmmpf"] == 10000
+    assert r3.phone_loop is True and Recognizer(g, phone_loop=False).phone_loop is False
+    with pytest.raises(KnowbotError, match="phone_penalty"):
+        Recognizer(g, phone_penalty=2.0)
+    with pytest.raises(KnowbotError, match="gaussians"):
+        Recognizer(g, gaussians=0)
 
 @needs_espeak
 def test_pronounce_maps_espeak_to_arpabet():
@@ -427,3 +437,13 @@ def test_steady_noise_is_rejected_on_the_command_grammar():
     noise = np.random.default_rng(0).normal(0, 3000, 16000).astype(np.int16)
     out = r.recognize(noise)
     assert out.rejected and out.reason.startswith("out of grammar") and "noise" in out.reason
+
+
+@needs_espeak
+def test_without_the_phone_loop_scores_are_the_paths_own(say):
+    with_loop = Recognizer({"nav": NAV}).recognize(say("turn left"))
+    alone = Recognizer({"nav": NAV}, phone_loop=False).recognize(say("turn left"))
+    assert with_loop.text == alone.text == "turn left"
+    assert alone.scores["glob"] == alone.scores["score"]          # nothing subtracted
+    assert with_loop.scores["glob"] > with_loop.scores["score"]   # the phone loop scores below zero
+    assert with_loop.scores["score"] == pytest.approx(alone.scores["score"])
