@@ -3,8 +3,9 @@
 pocketsphinx turns a JSGF grammar into a finite-state grammar itself (``add_jsgf_string``), but it
 expands every rule reference into a copy of the rule, links the pieces with null (epsilon) transitions
 and then takes the null transitions' transitive closure: on the command grammar (53 noun-phrase
-references, each several hundred names) that is 33,000 states and 583,000 null transitions, which the
-search walks at every word exit, so recognition ran at 0.6-0.9 x real time. :func:`compile_jsgf` builds
+references, each several hundred names) that is 33,000 states, 31,000 word and 583,000 null
+transitions, and recognition on it ran at 0.6-0.9 x real time (the same audio: 0.12-0.15 on this
+module's network). :func:`compile_jsgf` builds
 the same language as a deterministic automaton without null transitions and merges the states whose
 continuations are the same (Moore's partition refinement), so noun-phrase copies that lead to the same
 rest of the sentence are one copy; :meth:`WordGraph.transitions` gives what
