@@ -1,9 +1,11 @@
 """Speech in and out, offline: recognition with pocketsphinx on JSGF grammars, synthesis with espeak-ng.
 
 Recognition (:class:`Recognizer`) decodes an utterance on the active JSGF grammar, then measures how
-well the grammar explains the audio against an unconstrained phone loop run on the same audio, so an
-utterance outside the grammar (which a grammar search always forces onto some sentence of the
-grammar) is *rejected* with a reason instead of being taken for a command. Longer recordings and
+well the grammar's path explains the audio: its acoustic scores per frame, which pocketsphinx gives
+relative to the best of all the acoustic model's states in each frame (an unconstrained reference;
+optionally an unconstrained phone loop run on the same audio), so an utterance outside the grammar
+(which a grammar search always forces onto some sentence of the grammar) is *rejected* with a reason
+instead of being taken for a command. Longer recordings and
 streams are split into utterances by pocketsphinx's voice-activity endpointer
 (:func:`split_utterances`, :meth:`Recognizer.recognize_stream`).
 
@@ -39,6 +41,7 @@ from typing import Any, Iterable, Iterator, Mapping, Union
 import numpy as np
 
 from knowbot.errors import KnowbotError
+from knowbot.language.fsg import WEIGHTINGS, WordGraph, compile_jsgf
 
 SAMPLE_RATE = 16000
 """The recogniser's sample rate (Hz): every input is resampled to it."""
@@ -588,7 +591,8 @@ def _speech_seconds(x: np.ndarray) -> float:
 @dataclass(frozen=True)
 class Word:
     """A recognised word: times in seconds from the start of the utterance, and its acoustic score
-    per frame against the phone loop over the same frames (0 = as good as unconstrained phones)."""
+    per frame relative to each frame's best senone (minus the phone loop's over the same frames when
+    the recogniser runs one; 0 = as good as the unconstrained reference)."""
     text: str
     start: float
     end: float
@@ -633,15 +637,20 @@ class Recognition:
 
 _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 
-# The rejection margin: a weighted sum of per-frame measurements (pocketsphinx's log-score units,
-# base 1.0001 after its 10-bit shift), measured on espeak-ng speech by ``knowbot experiments run
-# rejection`` (see README, Speech). ``score``: the grammar path's acoustic score per frame;
-# ``glob``: the grammar path minus the phone loop per frame; ``absorbed``: the fraction of frames the
-# grammar path spends in silence or fillers where the phone loop hears phones; ``words``: the mean
-# over words of (word score - phone loop over the same frames) per frame; ``worst``: the lowest of
-# those among words of 80 ms or more.
-MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -50.0, "words": 0.25, "worst": 0.1}
-MARGIN_OFFSET = -13.0
+# The rejection margin: a weighted sum of per-frame measurements over the speech (pocketsphinx's
+# log-score units, base 1.0001 after its 10-bit shift; every senone is scored in every frame,
+# ``compallsen``, so a frame's scores are relative to its best senone whatever the grammar's size).
+# ``score``: the grammar path's acoustic score per frame; ``glob``: the same minus the phone loop's
+# (equal to ``score`` without the phone loop); ``absorbed``: the fraction of loud frames
+# the grammar path spends in silence or fillers; ``words``: the mean over words of the word's score
+# per frame (minus the phone loop's over the same frames); ``worst``: the lowest of those among words
+# of 80 ms or more. Chosen by tools/calibrate_rejection.py on development sentences only, on both the
+# sample grammar and the command grammar (in-grammar rejected at most 4 % on each), with the phone
+# loop and without the raw ``score`` (it falls with the noise level): on dev, 89.0 % of
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 40.0 % with
+# 3.6 % (command grammar).
+MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -200.0, "words": 0.5, "worst": 0.1}
+MARGIN_OFFSET = -40.8
 """The margin at which the confidence is 0.5 (the default threshold)."""
 MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""
@@ -661,7 +670,21 @@ experiment speaks offsets 0 of every 5): on espeak-ng speech the grammar search 
 ("look for the" heard as "look at the", "the cup at a keys"), and the dictionary's alternative
 pronunciations of function words ("the" as DH IY, "a" as EY) let it swap them. Word error rate on those
 52 development commands with the speech grammar as shipped, en-us / en-gb (``tools/word_penalty_dev.py``):
-0.254 / 0.492 with pocketsphinx's defaults, 0.152 / 0.406 with these."""
+0.254 / 0.492 with pocketsphinx's defaults, 0.152 / 0.406 with these (then; for the settings shipped now
+see ``PHONE_PENALTY``)."""
+
+
+PHONE_PENALTY = 0.5
+"""pocketsphinx's phone insertion probability (its default is 1.0). With ``GAUSSIANS`` 8, chosen on the
+same development commands as ``WORD_PENALTY`` (the grammar of tools/word_penalty_dev.py; table-3.5's
+commands are not among them), with the minimal network and ``compallsen`` but before the front end was
+reset for every utterance: WER en-us / en-gb 0.131 / 0.414 with pip 1.0 and topn 4, 0.135 / 0.344 with
+pip 0.5, 0.131 / 0.316 with pip 0.5 and topn 8 (pip 0.25: 0.160 / 0.344, 0.7: 0.127 / 0.357). With
+everything as shipped, ``tools/word_penalty_dev.py``: 0.139 / 0.344."""
+
+GAUSSIANS = 8
+"""Gaussians scored per codebook in each frame (pocketsphinx's ``topn``, default 4): see
+``PHONE_PENALTY``; 16 gave 0.139 / 0.311 at twice the cost."""
 
 
 def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
@@ -724,6 +747,20 @@ class Recognizer:
         margin_seconds: silence kept before the first and after the last loud frame (0.25 s);
             the rest is cut before decoding.
         voice: the espeak-ng voice used to derive pronunciations of new words.
+        network: how a JSGF grammar becomes the search's network: ``"minimal"`` (default), compiled
+            by :func:`knowbot.language.fsg.compile_jsgf` into a minimal automaton without null
+            transitions (grammars with weights or recursion fall back on pocketsphinx's conversion);
+            ``"pocketsphinx"``, pocketsphinx's own conversion (``add_jsgf_string``), several times
+            slower on large grammars.
+        arc_weighting: the minimal network's arc probabilities (``knowbot.language.fsg.WEIGHTINGS``).
+        phone_penalty: pocketsphinx's phone insertion probability ``pip`` (``PHONE_PENALTY``).
+        gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``).
+        max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (3000).
+        phone_loop: also decode each utterance with an unconstrained phone loop and measure the
+            grammar's words against it (default). Without it the scores are relative to each frame's
+            best senone only: one pass instead of two and as good on clean development sentences, but
+            in noise nearly every command is rejected (at 10 dB SNR 93.8 % of the rejection
+            experiment's in-grammar utterances), as the margin is calibrated with the phone loop.
         config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
 
     Raises:
@@ -734,8 +771,24 @@ class Recognizer:
                  max_seconds: float = 60.0, beam: float = 1e-60, word_beam: float = 1e-40,
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
+                 network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
+                 gaussians: int = GAUSSIANS, max_hmms: int = 3000, phone_loop: bool = True,
                  **config: Any) -> None:
         from pocketsphinx import Decoder
+
+        if network not in ("minimal", "pocketsphinx"):
+            raise KnowbotError(f"network must be 'minimal' or 'pocketsphinx', not {network!r}", field="network")
+        if arc_weighting not in WEIGHTINGS:
+            raise KnowbotError(f"arc_weighting must be one of {', '.join(WEIGHTINGS)}, not {arc_weighting!r}",
+                               field="arc_weighting")
+        self.network = network
+        self.arc_weighting = arc_weighting
+        self.phone_loop = bool(phone_loop)
+        if not 0 < phone_penalty <= 1:
+            raise KnowbotError(f"phone_penalty must be in (0, 1], not {phone_penalty}", field="phone_penalty")
+        if not 1 <= int(gaussians) <= 64 or not int(max_hmms) >= 100:
+            raise KnowbotError(f"gaussians must be 1..64 and max_hmms >= 100, not {gaussians}, {max_hmms}",
+                               field="gaussians")
 
         if not 0.0 <= threshold <= 1.0:
             raise KnowbotError(f"threshold must be 0..1, not {threshold}", field="threshold")
@@ -752,9 +805,15 @@ class Recognizer:
         self.margin_seconds = float(margin_seconds)
         if not word_penalty > 0:
             raise KnowbotError(f"word_penalty must be positive, not {word_penalty}", field="word_penalty")
+        # compallsen: every senone scored in every frame. pocketsphinx scales each frame's acoustic scores
+        # by the best senone it computed, and without this it computes only the active ones, so a word's
+        # score depended on how large the grammar was ("kitchen" on the same frames: -1307 on the sample
+        # grammar, -2762 on the command grammar; -3006 and -2947 with it) and the phone loop's on its own
+        # active set: the rejection margin compares the two, and now means the same on any grammar.
         settings = dict(lm=None, bestpath=False, loglevel="FATAL", dither=False, cmn="batch", beam=beam,
                         pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE, wip=float(word_penalty),
-                        fsgusealtpron=bool(alt_pronunciations))
+                        fsgusealtpron=bool(alt_pronunciations), compallsen=True, pip=float(phone_penalty),
+                        topn=int(gaussians), maxhmmpf=int(max_hmms))
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
@@ -817,12 +876,19 @@ class Recognizer:
                 raise KnowbotError(f"grammar {name!r} uses the word {w!r}, which has no pronunciation: "
                                    f"{e.problem}; add it with add_word(word, phones)", field=name) from None
             added.append(w)
+        graph = compile_jsgf(jsgf) if self.network == "minimal" else None
         try:
-            self._decoder.add_jsgf_string(name, jsgf)
+            if graph is not None:  # the grammar as a minimal automaton (see knowbot.language.fsg)
+                start, final, trans = graph.transitions(self.arc_weighting)
+                self._decoder.add_fsg(name, self._decoder.create_fsg(name, start, final, trans))
+            else:  # pocketsphinx's own conversion (weights, recursion, network="pocketsphinx")
+                self._decoder.add_jsgf_string(name, jsgf)
         except (ValueError, RuntimeError) as e:
             raise KnowbotError(f"pocketsphinx rejects the grammar: {e}", field=name) from None
         self._grammars[name] = jsgf
         self._fsgs.pop(name, None)
+        if graph is not None:
+            self._fsgs[name] = graph
         if activate or (activate is None and (self._active is None or self._active == name)):
             self.activate(name)
         return added
@@ -836,7 +902,10 @@ class Recognizer:
         self._known(name)
         if name not in self._fsgs:
             self._fsgs[name] = self._decoder.parse_jsgf(self._grammars[name])
-        return bool(self._fsgs[name].accept(" ".join(sentence.split())))
+        fsg = self._fsgs[name]
+        if isinstance(fsg, WordGraph):
+            return fsg.accepts(sentence)
+        return bool(fsg.accept(" ".join(sentence.split())))
 
     def activate(self, name: str) -> None:
         """Makes ``name`` the grammar used by the next utterances. \\raises KnowbotError if unknown."""
@@ -965,16 +1034,32 @@ class Recognizer:
                           "split the recording (recognize_stream, `knowbot listen --stream`)")
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
-        x = _with_noise_floor(x, self.noise_floor)
+        # silence (under the noise floor) either side, so the decoder sees margin_seconds of it around the
+        # speech even when the input has none (a file cut at the first and last word): _trim cuts the rest
+        hop = SAMPLE_RATE // 100
+        loud = np.flatnonzero(_loud_frames(_with_noise_floor(x, self.noise_floor), len(x) // hop + 1))
+        if len(loud) == 0:
+            # steady noise (a fan, white noise): the margin is measured where sound rises over the noise,
+            # and here nothing does; the grammar path would be all filler around a forced short word
+            return reject("out of grammar: steady noise, nothing rises 6 dB above it")
+        # silence (under the noise floor) added where the input has less than margin_seconds of it before
+        # or after the speech (a file cut at the first and last word), so the decoder always sees some
+        m = int(self.margin_seconds * SAMPLE_RATE)
+        before = max(0, m - int(loud[0]) * hop)
+        after = max(0, m - (len(x) - min(len(x), int(loud[-1]) * hop + 400)))
+        x = _with_noise_floor(np.concatenate([np.zeros(before, np.int16), x, np.zeros(after, np.int16)]),
+                              self.noise_floor)
         x, offset = _trim(x, self.margin_seconds)
+        offset -= before / SAMPLE_RATE
         hyp, nfr, segs = self._decode(x, name)
         if hyp is None:
             return reject("out of grammar: no sentence of the grammar fits the audio")
-        words = tuple(Word(_strip_alt(w), offset + s / self._frate, offset + (e + 1) / self._frate, 0.0)
+        words = tuple(Word(_strip_alt(w), min(seconds, max(0.0, offset + s / self._frate)),
+                           min(seconds, max(0.0, offset + (e + 1) / self._frate)), 0.0)
                       for w, s, e, _ in segs if not _FILLER.match(w))
         if not words:
             return reject("no speech: the grammar path is all silence")
-        _, _, phone_segs = self._decode(x, PHONE_LOOP)
+        phone_segs = self._decode(x, PHONE_LOOP)[2] if self.phone_loop else []
         if self._active is not None:
             self._decoder.activate_search(self._active)
         scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs, _loud_frames(x, nfr))
@@ -989,6 +1074,9 @@ class Recognizer:
     def _decode(self, x: np.ndarray, search: str) -> tuple[tuple[str, float] | None, int, list]:
         d = self._decoder
         d.activate_search(search)
+        # a fresh front end for every utterance: its noise estimate carried over from the previous one, so
+        # the same audio scored differently as the first utterance and later (margin -67.4, then -65.8)
+        d.reinit_feat()
         d.start_utt()
         d.process_raw(x.tobytes(), False, True)
         d.end_utt()
@@ -1032,7 +1120,8 @@ def _loud_frames(x: np.ndarray, n: int) -> np.ndarray:
 
 def _measure(score: float, nfr: int, segs: list, phone_segs: list,
              loud: np.ndarray) -> tuple[dict[str, float], list[float]]:
-    """Per-frame measurements of the grammar path against the phone loop (see ``MARGIN_WEIGHTS``),
+    """Per-frame measurements of the grammar path, against the phone loop when there is one
+    (``phone_segs``; see ``MARGIN_WEIGHTS``),
     over the speech region: from the first loud frame to the last (:func:`_loud_frames`), so that
     silence before and after the utterance (however much the endpointer or the file leaves) does
     not dilute them."""

@@ -63,11 +63,11 @@ def test_round_trip(rec, say, text, voice):
 
 @needs_espeak
 def test_results_are_reproducible(rec, say):
-    # pocketsphinx keeps a little state between utterances: the scores may move by a fraction of a percent
+    # a fresh front end for every utterance: the same audio scores the same whatever came before
     a, b = rec.recognize(say("go to the office"), grammar="nav"), rec.recognize(say("go to the office"), grammar="nav")
     assert (a.text, a.rejected) == (b.text, b.rejected)
-    assert a.confidence == pytest.approx(b.confidence, abs=0.01)
-    assert Recognizer.margin(a.scores) == pytest.approx(Recognizer.margin(b.scores), abs=0.2)
+    assert a.confidence == pytest.approx(b.confidence, abs=1e-9)
+    assert Recognizer.margin(a.scores) == pytest.approx(Recognizer.margin(b.scores), abs=1e-9)
 
 
 @needs_espeak
@@ -124,6 +124,16 @@ def test_decoder_settings_are_the_ones_given():
     assert r2._decoder.config["fsgusealtpron"] is True and abs(r2._decoder.config["wip"] - 0.65) < 1e-9
     with pytest.raises(KnowbotError, match="word_penalty"):
         Recognizer(g, word_penalty=0)
+    # every senone scored (scores comparable across grammars), pip, topn, maxhmmpf as documented
+    assert d["compallsen"] is True and abs(d["pip"] - 0.5) < 1e-9 and d["topn"] == 8 and d["maxhmmpf"] == 3000
+    r3 = Recognizer(g, phone_penalty=1.0, gaussians=4, max_hmms=10000)
+    c3 = r3._decoder.config
+    assert abs(c3["pip"] - 1.0) < 1e-9 and c3["topn"] == 4 and c3["maxhmmpf"] == 10000
+    assert r3.phone_loop is True and Recognizer(g, phone_loop=False).phone_loop is False
+    with pytest.raises(KnowbotError, match="phone_penalty"):
+        Recognizer(g, phone_penalty=2.0)
+    with pytest.raises(KnowbotError, match="gaussians"):
+        Recognizer(g, gaussians=0)
 
 @needs_espeak
 def test_pronounce_maps_espeak_to_arpabet():
@@ -398,3 +408,42 @@ def test_a_feature_setting_changes_the_decoding():
     other = Recognizer(g, remove_noise=False).recognize(audio)
     assert default.text == other.text == "go to the kitchen"
     assert abs(default.scores["score"] - other.scores["score"]) > 0.1  # without the rebuild: identical
+
+
+@needs_espeak
+def test_scores_do_not_depend_on_the_grammar_size(say):
+    """The rejection margin is built on the grammar path's acoustic scores: the same words on the same
+    audio must score the same on a one-sentence grammar and on the command grammar (they did not while
+    pocketsphinx scaled each frame by the best of only the senones it had computed: glob -10 on the
+    small grammar, -47 on the command grammar)."""
+    from knowbot.language.jsgf import command_grammar
+
+    x = say("find the fire extinguisher near the emergency door")
+    big = Recognizer({"commands": command_grammar()}).recognize(x)
+    assert big.text
+    one = f"#JSGF V1.0; grammar one; public <s> = {big.text} | stop;"
+    small = Recognizer({"one": one}).recognize(x)
+    assert small.text == big.text
+    assert abs(small.scores["glob"] - big.scores["glob"]) < 3.0, (small.scores, big.scores)
+    assert abs(small.confidence - big.confidence) < 0.15
+
+
+def test_steady_noise_is_rejected_on_the_command_grammar():
+    """White noise has no frame above its own level: it is not heard as a command (on the command
+    grammar it was "move" at confidence 0.99 once the margin weighed the per-frame score)."""
+    from knowbot.language.jsgf import command_grammar
+
+    r = Recognizer({"commands": command_grammar()})
+    noise = np.random.default_rng(0).normal(0, 3000, 16000).astype(np.int16)
+    out = r.recognize(noise)
+    assert out.rejected and out.reason.startswith("out of grammar") and "noise" in out.reason
+
+
+@needs_espeak
+def test_without_the_phone_loop_scores_are_the_paths_own(say):
+    with_loop = Recognizer({"nav": NAV}).recognize(say("turn left"))
+    alone = Recognizer({"nav": NAV}, phone_loop=False).recognize(say("turn left"))
+    assert with_loop.text == alone.text == "turn left"
+    assert alone.scores["glob"] == alone.scores["score"]          # nothing subtracted
+    assert with_loop.scores["glob"] > with_loop.scores["score"]   # the phone loop scores below zero
+    assert with_loop.scores["score"] == pytest.approx(alone.scores["score"])
