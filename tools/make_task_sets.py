@@ -286,18 +286,6 @@ def fragments_point_two_landmarks(b: TaskBuilder, p: dict) -> None:
     point_if_seen(b, "right", p["second"])
 
 
-def fragments_point_while_seen(b: TaskBuilder, p: dict) -> None:
-    arm(b, "right", p["angle"])
-    say(b, "Searching")
-    b.begin_while("detect_landmark", {"landmark": p["landmark"]})
-    b.step("point", {"arm": "left", "landmark": p["landmark"]})
-    say(b, p["text"])
-    arm(b, "left", 0)
-    b.end()
-    say(b, "It is gone")
-    arm(b, "right", 0)
-
-
 def fragments_place_block(b: TaskBuilder, p: dict) -> None:
     say(b, p["text"])
     b.step("open_gripper", {"arm": "right"})
@@ -307,20 +295,6 @@ def fragments_place_block(b: TaskBuilder, p: dict) -> None:
     b.step("drop", {"arm": "right", "location": p["dst"]})
     b.step("open_gripper", {"arm": "right"})
     arm(b, "right", 0)
-    say(b, "Done")
-
-
-def fragments_place_if_free(b: TaskBuilder, p: dict) -> None:
-    say(b, p["text"])
-    b.step("open_gripper", {"arm": "left"})
-    b.step("pick_up", {"arm": "left", "location": p["src"]})
-    b.step("close_gripper", {"arm": "left"})
-    b.begin_if("detect_landmark", {"landmark": p["landmark"]})
-    b.step("drop", {"arm": "left", "location": p["dst"]})
-    b.else_()
-    b.step("drop", {"arm": "left", "location": p["src"]})
-    b.end()
-    b.step("open_gripper", {"arm": "left"})
     say(b, "Done")
 
 
@@ -335,23 +309,11 @@ def fragments_stack_blocks(b: TaskBuilder, p: dict) -> None:
     move_block(b, p["arm"], p["second"], p["base"])
 
 
-def fragments_semaphore_word(b: TaskBuilder, p: dict) -> None:
-    say(b, p["text"])
-    semaphore(b, p["word"])
-    rest(b)
-
-
 def fragments_semaphore_twice(b: TaskBuilder, p: dict) -> None:
     say(b, p["text"])
     semaphore(b, p["word"])
     semaphore(b, p["word"])
     rest(b)
-
-
-def fragments_greet_and_point(b: TaskBuilder, p: dict) -> None:
-    say(b, p["hello"])
-    wave(b, "right", p["angle"], p["times"])
-    point_if_seen(b, "right", p["landmark"])
 
 
 def fragments_show_and_place(b: TaskBuilder, p: dict) -> None:
@@ -375,24 +337,24 @@ FRAGMENT_TASKS: dict[str, tuple[Callable[[TaskBuilder, dict], None], dict[str, A
                           {"text": "Look over there", "arm": "left", "landmark": 6}),
     "point_two_landmarks": (fragments_point_two_landmarks, {"text": "Two landmarks", "first": 2, "second": 4},
                             {"text": "Pointing at both", "first": 3, "second": 8}),
-    "point_while_seen": (fragments_point_while_seen, {"text": "I can see landmark 6", "landmark": 6, "angle": 45},
+    "point_while_seen": (point_while_seen, {"text": "I can see landmark 6", "landmark": 6, "angle": 45},
                          {"text": "There it is", "landmark": 2, "angle": 30}),
     "place_block": (fragments_place_block, {"text": "Placing the block", "src": "A", "dst": "C", "angle": 60},
                     {"text": "Moving a block", "src": "E", "dst": "B", "angle": 75}),
-    "place_if_free": (fragments_place_if_free, {"text": "Moving the block if the place is free", "src": "B", "dst": "D",
+    "place_if_free": (place_if_free, {"text": "Moving the block if the place is free", "src": "B", "dst": "D",
                                       "landmark": 3},
                       {"text": "Is the spot free?", "src": "F", "dst": "A", "landmark": 4}),
     "swap_blocks": (fragments_swap_blocks, {"x": "A", "y": "B", "spare": "E"},
                     {"x": "C", "y": "D", "spare": "F"}),
     "stack_blocks": (fragments_stack_blocks, {"arm": "right", "first": "A", "second": "C", "base": "B"},
                      {"arm": "left", "first": "D", "second": "F", "base": "E"}),
-    "semaphore_hi": (fragments_semaphore_word, {"text": "Semaphore: HI", "word": "HI"},
+    "semaphore_hi": (semaphore_word, {"text": "Semaphore: HI", "word": "HI"},
                      {"text": "Semaphore: NO", "word": "NO"}),
-    "semaphore_sos": (fragments_semaphore_word, {"text": "SOS", "word": "SOS"},
+    "semaphore_sos": (semaphore_word, {"text": "SOS", "word": "SOS"},
                       {"text": "Semaphore: YES", "word": "YES"}),
     "semaphore_ok_twice": (fragments_semaphore_twice, {"text": "OK, twice", "word": "OK"},
                            {"text": "AT, twice", "word": "AT"}),
-    "greet_and_point": (fragments_greet_and_point, {"hello": "Hello", "angle": 90, "times": 3, "landmark": 1},
+    "greet_and_point": (greet_and_point, {"hello": "Hello", "angle": 90, "times": 3, "landmark": 1},
                         {"hello": "Good morning", "angle": 110, "times": 2, "landmark": 5}),
     "show_and_place": (fragments_show_and_place, {"text": "Watch me", "landmark": 2, "src": "D", "dst": "F"},
                        {"text": "Look at this", "landmark": 7, "src": "A", "dst": "E"}),

@@ -208,7 +208,17 @@ AreaResult segmentAreas(const OccupancyGrid& grid, const std::vector<RoomTag>& t
   if (!(p.passage_side_weight > 0 && p.passage_side_weight <= 1)) throw GridMapError("areas: passage_side_weight must be in (0, 1]");
   if (!(p.max_opening >= 0) || !(p.opening_band >= 0) || !(p.min_wall_piece >= 0))
     throw GridMapError("areas: max_opening, opening_band and min_wall_piece must be >= 0");
+  // lengths in pixels are rounded to int: a finite bound keeps the casts defined
+  const double kMaxLength = 1e7;
+  for (double v : {p.max_opening, p.opening_band, p.min_wall_piece, p.furniture_size, p.min_width,
+                   p.door_thickness, p.door_extension, p.min_area, p.speck_area})
+    if (!std::isfinite(v) || v > kMaxLength * kMaxLength)
+      throw GridMapError("areas: lengths and areas must be finite (and lengths at most 1e7 pixels)");
+  for (double v : {p.max_opening, p.opening_band, p.min_wall_piece, p.furniture_size, p.min_width,
+                   p.door_thickness, p.door_extension})
+    if (v > kMaxLength) throw GridMapError("areas: lengths must be at most 1e7 pixels");
   const int W = grid.frame.width, H = grid.frame.height;
+  if (W <= 0 || H <= 0) throw GridMapError("areas: the grid is empty");
   const size_t N = static_cast<size_t>(W) * H;
   AreaResult res;
 

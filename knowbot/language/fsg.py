@@ -26,6 +26,10 @@ from typing import Iterable, Optional
 from knowbot.errors import KnowbotError
 
 WEIGHTINGS = ("uniform", "flat")
+# Bounds past which a grammar is left to pocketsphinx's own conversion: determinisation can grow
+# exponentially ((a|b)* a (a|b)^n has 2^n states) and Moore's refinement costs states x rounds.
+MAX_STATES = 50_000
+MAX_REFINEMENT = 5_000_000  # states x refinement rounds
 """How :meth:`WordGraph.transitions` gives arcs their probability: ``uniform``, each of a state's ways
 on (its words, and stopping when it is final) equally likely, as pocketsphinx's own JSGF conversion
 shares a choice's probability among its alternatives; ``flat``, every arc probability 1 (the search
@@ -121,8 +125,10 @@ def _parse(jsgf: str) -> tuple[dict[str, tuple], str]:
         if k != len(toks):
             raise _Unsupported("trailing tokens")
         rules[mm.group(2)] = expr
-        if mm.group(1) and top is None:
-            top = mm.group(2)  # pocketsphinx searches the first public rule
+        if mm.group(1):
+            if top is not None:  # pocketsphinx picks one in its hash table's order: leave it to it
+                raise _Unsupported("several public rules")
+            top = mm.group(2)
     if top is None:
         raise _Unsupported("no public rule")
     return rules, top
@@ -252,6 +258,8 @@ def _determinize(nfa: _Nfa, start: int, final: int) -> tuple[int, set[int], list
         for w, ds in moves.items():
             tgt = _closure(nfa, ds)
             if tgt not in ids:
+                if len(order) >= MAX_STATES:
+                    raise _Unsupported(f"more than {MAX_STATES} states")
                 ids[tgt] = len(order)
                 order.append(tgt)
             row[w] = ids[tgt]
@@ -283,7 +291,11 @@ def _minimize(start: int, finals: set[int], delta: list[dict[str, int]]) -> Word
     n = len(delta)
     cls = [int(s in finals) for s in range(n)]
     n_cls = len(set(cls))
+    work = 0
     while True:
+        work += n
+        if work > MAX_REFINEMENT:
+            raise _Unsupported(f"minimisation beyond {MAX_REFINEMENT} steps")
         sigs: dict[tuple, int] = {}
         new = []
         for s in range(n):
@@ -314,11 +326,12 @@ def _minimize(start: int, finals: set[int], delta: list[dict[str, int]]) -> Word
 
 
 def compile_jsgf(jsgf: str) -> WordGraph | None:
-    """The language of a JSGF grammar's first public rule as a minimal deterministic word automaton.
+    """The language of a JSGF grammar's public rule as a minimal deterministic word automaton.
 
     The grammar must be well formed (:func:`knowbot.language.speech.jsgf_words` checks it). Returns
-    None for what is left to pocketsphinx's own conversion: weights (``/0.5/``), recursive rules, and
-    grammars that generate no sentence.
+    None for what is left to pocketsphinx's own conversion: weights (``/0.5/``), recursive rules, several
+    public rules (pocketsphinx picks one by its hash order), automata beyond ``MAX_STATES`` states or
+    ``MAX_REFINEMENT`` minimisation steps, and grammars that generate no sentence.
     """
     try:
         rules, top = _parse(jsgf)
@@ -327,9 +340,12 @@ def compile_jsgf(jsgf: str) -> WordGraph | None:
         _build(nfa, ("ref", top), s, t, rules, ())
     except (_Unsupported, KnowbotError, KeyError, RecursionError):
         return None
-    start, finals, delta = _determinize(nfa, s, t)
-    if not finals:
+    try:
+        start, finals, delta = _determinize(nfa, s, t)
+        if not finals:
+            return None
+        _trim_dead(finals, delta)
+        return _minimize(start, finals, delta)
+    except _Unsupported:
         return None
-    _trim_dead(finals, delta)
-    return _minimize(start, finals, delta)
 

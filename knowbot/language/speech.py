@@ -784,11 +784,15 @@ class Recognizer:
         self.network = network
         self.arc_weighting = arc_weighting
         self.phone_loop = bool(phone_loop)
-        if not 0 < phone_penalty <= 1:
-            raise KnowbotError(f"phone_penalty must be in (0, 1], not {phone_penalty}", field="phone_penalty")
-        if not 1 <= int(gaussians) <= 64 or not int(max_hmms) >= 100:
-            raise KnowbotError(f"gaussians must be 1..64 and max_hmms >= 100, not {gaussians}, {max_hmms}",
-                               field="gaussians")
+        if isinstance(phone_penalty, bool) or not isinstance(phone_penalty, (int, float)) \
+                or not 0 < phone_penalty <= 1:
+            raise KnowbotError(f"phone_penalty must be a number in (0, 1], not {phone_penalty!r}",
+                               field="phone_penalty")
+        for name, value, low, high in (("gaussians", gaussians, 1, 64), ("max_hmms", max_hmms, 100, None)):
+            if isinstance(value, bool) or not isinstance(value, int) or value < low \
+                    or (high is not None and value > high):
+                raise KnowbotError(f"{name} must be an integer {low}..{high if high else ''}, not {value!r}",
+                                   field=name)
 
         if not 0.0 <= threshold <= 1.0:
             raise KnowbotError(f"threshold must be 0..1, not {threshold}", field="threshold")

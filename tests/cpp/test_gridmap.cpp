@@ -1,6 +1,7 @@
 // Unit tests of cpp/gridmap on small synthetic maps whose walls, cells, areas and graph are known.
 #include <array>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <functional>
 #include <set>
@@ -349,7 +350,7 @@ void testFurnitureDoesNotSplitRooms() {
   CHECK(room != 0);
   for (const auto& rc : std::vector<std::array<int, 2>>{{50, 60}, {50, 100}, {10, 10}, {95, 150}, {37, 52}, {62, 77}})
     CHECK(a.labels[rc[0] * W + rc[1]] == room);
-  CHECK(a.labels[32 * W + 52] == 0 && a.labels[50 * W + 75] == 0);  // the furniture is in no area
+  CHECK(a.labels[32 * W + 52] == 0 && a.labels[50 * W + 75] == 0);  // areas.png contract: obstacles in no area
   const int left = a.labels[50 * W + 200], right = a.labels[50 * W + 290];
   CHECK(left != 0 && right != 0 && left != right && left != room && right != room);
   CHECK(a.areas.size() == 3);
@@ -367,6 +368,18 @@ void testFurnitureDoesNotSplitRooms() {
     threw = std::string(e.what()).find("furniture_size") != std::string::npos;
   }
   CHECK(threw);
+  // Lengths are rounded to pixels: infinite or absurd ones are refused, not cast (undefined behaviour).
+  for (double bad : {std::numeric_limits<double>::infinity(), 1e300, std::nan("")}) {
+    AreaParams q = p;
+    q.min_wall_piece = bad;
+    bool refused = false;
+    try {
+      segmentAreas(g, {}, {}, true, q);
+    } catch (const GridMapError&) {
+      refused = true;
+    }
+    CHECK(refused);
+  }
 }
 
 // A wall that ends on a wall line, poking through the thickness of the wall the line runs along, supports the

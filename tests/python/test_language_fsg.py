@@ -114,6 +114,46 @@ def test_repeats_void_and_what_is_left_to_pocketsphinx():
     assert r.accepts("yes") and not r.accepts("maybe")
 
 
+def test_grammars_beyond_the_bounds_are_left_to_pocketsphinx(monkeypatch):
+    import knowbot.language.fsg as fsg
+
+    # (a|b)* a (a|b)^n determinises to 2^(n+1) states: past MAX_STATES the compiler gives up (it would
+    # take minutes and gigabytes at n = 20)
+    blowup = "#JSGF V1.0; grammar x; public <a> = (a | b)* a " + " ".join(["(a | b)"] * 20) + ";"
+    assert compile_jsgf(blowup) is None
+    monkeypatch.setattr(fsg, "MAX_STATES", 10)
+    assert compile_jsgf("#JSGF V1.0; grammar x; public <a> = (a | b)* a (a | b) (a | b) (a | b);") is None
+    monkeypatch.setattr(fsg, "MAX_STATES", 50_000)
+    monkeypatch.setattr(fsg, "MAX_REFINEMENT", 100)  # a long chain needs as many rounds as it has words
+    chain = "#JSGF V1.0; grammar c; public <a> = " + " ".join(["(a | b)"] * 60) + ";"
+    assert compile_jsgf(chain) is None
+    monkeypatch.setattr(fsg, "MAX_REFINEMENT", 5_000_000)
+    assert compile_jsgf(chain) is not None
+
+
+def test_several_public_rules_are_left_to_pocketsphinx():
+    # pocketsphinx searches one of them, chosen by its hash table's order, not the file's
+    two = "#JSGF V1.0; grammar t; public <b> = alpha; public <a> = beta;"
+    assert compile_jsgf(two) is None
+    r = Recognizer({"t": two})
+    assert r.accepts("alpha") != r.accepts("beta")  # one rule, whichever pocketsphinx takes
+
+
+def test_every_state_leads_to_a_final_state():
+    g = compile_jsgf("#JSGF V1.0; grammar d; public <a> = go (home | there <VOID> | back) | stop [<VOID>];")
+    assert g.accepts("go home") and g.accepts("go back") and g.accepts("stop") and not g.accepts("go there")
+    back: dict[int, set[int]] = {}
+    for src, dst, _w in g.arcs:
+        back.setdefault(dst, set()).add(src)
+    live, todo = set(g.finals), list(g.finals)
+    while todo:
+        for p in back.get(todo.pop(), ()):
+            if p not in live:
+                live.add(p)
+                todo.append(p)
+    assert all(src in live and dst in live for src, dst, _w in g.arcs)
+
+
 def test_the_command_grammar_network_is_small():
     big = command_grammar()
     g = compile_jsgf(big)

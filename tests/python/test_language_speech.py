@@ -134,6 +134,9 @@ def test_decoder_settings_are_the_ones_given():
         Recognizer(g, phone_penalty=2.0)
     with pytest.raises(KnowbotError, match="gaussians"):
         Recognizer(g, gaussians=0)
+    for bad in ({"phone_penalty": "0.5"}, {"gaussians": "eight"}, {"max_hmms": 2.5}, {"max_hmms": 50}):
+        with pytest.raises(KnowbotError, match=next(iter(bad))):
+            Recognizer(g, **bad)
 
 @needs_espeak
 def test_pronounce_maps_espeak_to_arpabet():
