@@ -1038,8 +1038,6 @@ class Recognizer:
                           "split the recording (recognize_stream, `knowbot listen --stream`)")
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
-        # silence (under the noise floor) either side, so the decoder sees margin_seconds of it around the
-        # speech even when the input has none (a file cut at the first and last word): _trim cuts the rest
         hop = SAMPLE_RATE // 100
         loud = np.flatnonzero(_loud_frames(_with_noise_floor(x, self.noise_floor), len(x) // hop + 1))
         if len(loud) == 0:
@@ -1047,7 +1045,8 @@ class Recognizer:
             # and here nothing does; the grammar path would be all filler around a forced short word
             return reject("out of grammar: steady noise, nothing rises 6 dB above it")
         # silence (under the noise floor) added where the input has less than margin_seconds of it before
-        # or after the speech (a file cut at the first and last word), so the decoder always sees some
+        # or after the speech (a file cut at the first and last word), so the decoder always sees some;
+        # _trim cuts what is beyond margin_seconds (400 samples: the 25 ms analysis window of a frame)
         m = int(self.margin_seconds * SAMPLE_RATE)
         before = max(0, m - int(loud[0]) * hop)
         after = max(0, m - (len(x) - min(len(x), int(loud[-1]) * hop + 400)))
