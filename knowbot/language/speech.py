@@ -721,6 +721,27 @@ def _trim(x: np.ndarray, margin: float) -> tuple[np.ndarray, float]:
     return x[a:b], a / SAMPLE_RATE
 
 
+def prepare_audio(x: np.ndarray, noise_floor: float = NOISE_FLOOR,
+                  margin_seconds: float = 0.25) -> tuple[np.ndarray, float] | None:
+    """What the decoder is given for 16 kHz int16 samples ``x``: the loud part (:func:`_loud_frames`) with
+    ``margin_seconds`` of silence either side (added under the noise floor where the input has less, as a
+    file cut at its first and last word; cut where it has more) and the Gaussian noise floor. Returns the
+    samples and the time (s) of their first sample in ``x`` (negative when silence was added before), or
+    None when nothing rises 6 dB above the rest (steady noise). The recogniser and speaker adaptation
+    (:mod:`knowbot.language.adapt`) both use it, so a model is adapted on what it will hear."""
+    hop = SAMPLE_RATE // 100
+    loud = np.flatnonzero(_loud_frames(_with_noise_floor(x, noise_floor), len(x) // hop + 1))
+    if len(loud) == 0:
+        return None
+    # 400 samples: the 25 ms analysis window of a frame
+    m = int(margin_seconds * SAMPLE_RATE)
+    before = max(0, m - int(loud[0]) * hop)
+    after = max(0, m - (len(x) - min(len(x), int(loud[-1]) * hop + 400)))
+    y = _with_noise_floor(np.concatenate([np.zeros(before, np.int16), x, np.zeros(after, np.int16)]), noise_floor)
+    y, offset = _trim(y, margin_seconds)
+    return y, offset - before / SAMPLE_RATE
+
+
 def _with_noise_floor(x: np.ndarray, rms: float) -> np.ndarray:
     if rms <= 0:
         return x
@@ -761,6 +782,9 @@ class Recognizer:
             best senone only: one pass instead of two and as good on clean development sentences, but
             in noise nearly every command is rejected (at 10 dB SNR 93.8 % of the rejection
             experiment's in-grammar utterances), as the margin is calibrated with the phone loop.
+        model: an acoustic model directory, or a speaker adaptation made by
+            :func:`knowbot.language.adapt.adapt` (``knowbot adapt``); pocketsphinx's US English model
+            by default.
         config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
 
     Raises:
@@ -773,7 +797,7 @@ class Recognizer:
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
                  gaussians: int = GAUSSIANS, max_hmms: int = 3000, phone_loop: bool = True,
-                 **config: Any) -> None:
+                 model: str | os.PathLike | None = None, **config: Any) -> None:
         from pocketsphinx import Decoder
 
         if network not in ("minimal", "pocketsphinx"):
@@ -818,6 +842,11 @@ class Recognizer:
                         pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE, wip=float(word_penalty),
                         fsgusealtpron=bool(alt_pronunciations), compallsen=True, pip=float(phone_penalty),
                         topn=int(gaussians), maxhmmpf=int(max_hmms))
+        self.model = None if model is None else str(model)
+        if model is not None:
+            from knowbot.language.adapt import model_settings
+
+            settings.update(model_settings(model))
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
@@ -1038,22 +1067,12 @@ class Recognizer:
                           "split the recording (recognize_stream, `knowbot listen --stream`)")
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
-        hop = SAMPLE_RATE // 100
-        loud = np.flatnonzero(_loud_frames(_with_noise_floor(x, self.noise_floor), len(x) // hop + 1))
-        if len(loud) == 0:
+        prepared = prepare_audio(x, self.noise_floor, self.margin_seconds)
+        if prepared is None:
             # steady noise (a fan, white noise): the margin is measured where sound rises over the noise,
             # and here nothing does; the grammar path would be all filler around a forced short word
             return reject("out of grammar: steady noise, nothing rises 6 dB above it")
-        # silence (under the noise floor) added where the input has less than margin_seconds of it before
-        # or after the speech (a file cut at the first and last word), so the decoder always sees some;
-        # _trim cuts what is beyond margin_seconds (400 samples: the 25 ms analysis window of a frame)
-        m = int(self.margin_seconds * SAMPLE_RATE)
-        before = max(0, m - int(loud[0]) * hop)
-        after = max(0, m - (len(x) - min(len(x), int(loud[-1]) * hop + 400)))
-        x = _with_noise_floor(np.concatenate([np.zeros(before, np.int16), x, np.zeros(after, np.int16)]),
-                              self.noise_floor)
-        x, offset = _trim(x, self.margin_seconds)
-        offset -= before / SAMPLE_RATE
+        x, offset = prepared
         hyp, nfr, segs = self._decode(x, name)
         if hyp is None:
             return reject("out of grammar: no sentence of the grammar fits the audio")

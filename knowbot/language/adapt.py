@@ -1,0 +1,421 @@
+"""Speaker adaptation: pocketsphinx's acoustic model adapted to one voice from a few read sentences.
+
+The user reads enrollment prompts (:func:`enrollment_prompts`); the recordings and their texts go
+through CMU Sphinx's own training tools, as in CMU Sphinx's adaptation tutorial: ``sphinx_fe`` computes
+the features (with the model's ``feat.params``), ``bw`` aligns every recording with its text and
+collects the statistics, and ``map_adapt`` (maximum a posteriori: every Gaussian that the recordings
+reach moves towards them, weighted by how much it saw) or ``mllr_solve`` (one linear transform of all
+the means) makes the model. The audio is prepared exactly as the recogniser prepares what it decodes
+(:func:`knowbot.language.speech.prepare_audio`), so the model is adapted on what it will hear.
+
+The result is a directory: a whole acoustic model for ``map``, a transform for ``mllr``; both carry
+``knowbot-adaptation.json``, and :class:`knowbot.language.speech.Recognizer` loads either with
+``model=DIR``.
+
+Example::
+
+    from knowbot.language.adapt import adapt, enrollment_prompts
+    from knowbot.language.speech import Recognizer, synthesize
+    texts = enrollment_prompts()
+    model = adapt([(f"alice/{i:03d}.wav", t) for i, t in enumerate(texts)], "models/alice")
+    rec = Recognizer({"nav": jsgf}, model="models/alice")
+
+The tools come from Debian's ``sphinxtrain``, ``sphinxbase-utils`` and ``pocketsphinx`` packages
+(``make deps`` installs them).
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+import shutil
+import struct
+import subprocess
+import tempfile
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Iterable, Sequence
+
+import numpy as np
+
+from knowbot.errors import KnowbotError
+from knowbot.progress import Progress
+
+MANIFEST = "knowbot-adaptation.json"
+METHODS = ("map", "mllr")
+PROMPTS = Path(__file__).parent / "data" / "enrollment.txt"
+
+# program -> (Debian package, where Debian puts it when it is not on PATH)
+_TOOLS = {
+    "sphinx_fe": ("sphinxbase-utils", None),
+    "pocketsphinx_mdef_convert": ("pocketsphinx", None),
+    "bw": ("sphinxtrain", "/usr/lib/sphinxtrain/bw"),
+    "map_adapt": ("sphinxtrain", "/usr/lib/sphinxtrain/map_adapt"),
+    "mllr_solve": ("sphinxtrain", "/usr/lib/sphinxtrain/mllr_solve"),
+}
+_MODEL_FILES = ("means", "variances", "transition_matrices", "mdef", "feat.params", "noisedict")
+_WORD = re.compile(r"[a-z](?:[a-z'\-]*[a-z])?|[a-z]")
+
+
+@dataclass(frozen=True)
+class AdaptedModel:
+    """What :func:`adapt` made: ``path`` (the directory), ``method``, the ``base`` model it adapted,
+    the number of ``utterances`` given and ``aligned`` (those bw could align with their text), their
+    ``seconds`` of audio, and the utterances bw ``ignored`` (their ids, ``u000`` for the first)."""
+
+    path: str
+    method: str
+    base: str
+    utterances: int
+    aligned: int
+    seconds: float
+    ignored: tuple[str, ...] = ()
+    created: str = ""
+
+    def to_dict(self) -> dict[str, Any]:
+        d = asdict(self)
+        d["ignored"] = list(self.ignored)
+        return d
+
+
+def default_model() -> Path:
+    """pocketsphinx's US English acoustic model (shipped in its wheel)."""
+    from pocketsphinx import get_model_path
+
+    return Path(get_model_path()) / "en-us" / "en-us"
+
+
+def default_dictionary() -> Path:
+    from pocketsphinx import get_model_path
+
+    return Path(get_model_path()) / "en-us" / "cmudict-en-us.dict"
+
+
+def enrollment_prompts(path: str | os.PathLike | None = None) -> list[str]:
+    """The sentences a user reads to adapt the recogniser: one a line, ``#`` lines are comments
+    (``knowbot/language/data/enrollment.txt`` by default: 150 sentences written for this, none a
+    command of the evaluation corpus)."""
+    p = Path(path) if path is not None else PROMPTS
+    try:
+        lines = p.read_text(encoding="utf-8").splitlines()
+    except (OSError, UnicodeDecodeError) as e:
+        raise KnowbotError(f"cannot read the prompts: {e}", path=str(p)) from None
+    prompts = [ln.strip() for ln in lines if ln.strip() and not ln.lstrip().startswith("#")]
+    if not prompts:
+        raise KnowbotError("no prompts in the file (one sentence a line)", path=str(p))
+    return prompts
+
+
+def tools_missing() -> list[str]:
+    """The Debian packages whose programs adaptation needs and this machine lacks."""
+    return sorted({pkg for name, (pkg, _) in _TOOLS.items() if _find(name) is None})
+
+
+def _find(name: str) -> str | None:
+    found = shutil.which(name)
+    if found:
+        return found
+    fallback = _TOOLS[name][1]
+    return fallback if fallback and os.access(fallback, os.X_OK) else None
+
+
+def _tool(name: str) -> str:
+    found = _find(name)
+    if found is None:
+        raise KnowbotError(f"speaker adaptation needs {name!r} from Debian's {_TOOLS[name][0]} package "
+                           "(make deps installs it)", field="tools")
+    return found
+
+
+def _run(args: Sequence[str], what: str, log: Path) -> str:
+    r = subprocess.run(list(args), capture_output=True, text=True, errors="replace")
+    out = r.stdout + r.stderr
+    log.write_text(out)
+    if r.returncode != 0:
+        last = [ln for ln in out.splitlines() if "ERROR" in ln or "FATAL" in ln][-3:]
+        raise KnowbotError(f"{what} failed (exit {r.returncode}): {' / '.join(last) or out[-300:]}",
+                           field="adaptation")
+    return out
+
+
+def feat_params(model: str | os.PathLike) -> dict[str, str]:
+    """A model's ``feat.params`` as a dict (``{"-feat": "1s_c_d_dd", ...}``; empty when it has none)."""
+    p = Path(model) / "feat.params"
+    if not p.is_file():
+        return {}
+    toks = p.read_text().split()
+    return {toks[i]: toks[i + 1] for i in range(0, len(toks) - 1, 2) if toks[i].startswith("-")}
+
+
+def _check_model(model: Path) -> None:
+    if not model.is_dir():
+        raise KnowbotError("not an acoustic model directory", path=str(model))
+    missing = [f for f in ("means", "variances", "transition_matrices", "mdef") if not (model / f).is_file()]
+    if not (model / "sendump").is_file() and not (model / "mixture_weights").is_file():
+        missing.append("sendump or mixture_weights")
+    if missing:
+        raise KnowbotError(f"not an acoustic model: no {', '.join(missing)}", path=str(model))
+
+
+# ---------------------------------------------------------------------------------------------------
+# Sphinx-III files
+
+def read_sendump(path: str | os.PathLike) -> np.ndarray:
+    """Mixture weights from pocketsphinx's quantised ``sendump`` (8-bit negated logs, base 1.0001 after a
+    ``mixw_shift``-bit shift) as an array [senone, feature stream, codeword] of probabilities, each
+    senone's weights normalised to sum to 1 per stream (quantisation drops the smallest)."""
+    data = Path(path).read_bytes()
+    pos, header = 0, {}
+    while True:
+        if pos + 4 > len(data):
+            raise KnowbotError("truncated sendump header", path=str(path))
+        n = struct.unpack_from("<i", data, pos)[0]
+        pos += 4
+        if n == 0:
+            break
+        if not 0 < n < 4096:
+            raise KnowbotError(f"not a sendump file (a header string of {n} bytes)", path=str(path))
+        parts = data[pos:pos + n - 1].decode("ascii", "replace").split()
+        pos += n
+        if len(parts) == 2 and parts[1].isdigit():
+            header[parts[0]] = int(parts[1])
+    if header.get("cluster_count", 0) != 0:
+        raise KnowbotError("clustered sendump files are not supported", path=str(path))
+    n_cw, n_sen = struct.unpack_from("<ii", data, pos)
+    pos += 8
+    n_feat = header.get("feature_count", 1)
+    if n_feat * n_cw * n_sen != len(data) - pos:
+        raise KnowbotError(f"sendump size does not match {n_feat} x {n_cw} x {n_sen}", path=str(path))
+    q = np.frombuffer(data, np.uint8, n_feat * n_cw * n_sen, pos).reshape(n_feat, n_cw, n_sen)
+    w = np.power(1.0001, -(q.astype(np.float64) * (1 << header.get("mixw_shift", 10)))).transpose(2, 0, 1)
+    return w / w.sum(axis=2, keepdims=True)
+
+
+def write_s3(path: str | os.PathLike, array: np.ndarray) -> None:
+    """Writes a Sphinx-III float parameter file (header, byte-order mark, dimensions, data, checksum),
+    as SphinxTrain writes mixture weights (``s3mixw_io.c``)."""
+    a = np.ascontiguousarray(array, dtype="<f4")
+    head = b"s3\nversion 1.0\nchksum0 yes\n"
+    pad = (len(head) + len(b"endhdr\n")) & 3
+    dims = [*a.shape, a.size]
+    chk = 0
+    for v in dims + a.ravel().view("<u4").tolist():
+        chk = (((chk << 20) | (chk >> 12)) + v) & 0xFFFFFFFF
+    with open(path, "wb") as f:
+        f.write(head + b" " * ((4 - pad) if pad else 0) + b"endhdr\n")
+        f.write(struct.pack("<i", 0x11223344))
+        f.write(struct.pack("<" + "I" * len(dims), *dims))
+        f.write(a.tobytes())
+        f.write(struct.pack("<I", chk))
+
+
+def _training_copy(base: Path, work: Path) -> Path:
+    """The base model as SphinxTrain reads it: mixture weights as floats, the model definition as text."""
+    d = work / "base"
+    d.mkdir()
+    for f in ("means", "variances", "transition_matrices", "feat.params", "noisedict"):
+        if (base / f).is_file():
+            shutil.copy(base / f, d / f)
+    if (base / "mixture_weights").is_file():
+        shutil.copy(base / "mixture_weights", d / "mixture_weights")
+    else:
+        write_s3(d / "mixture_weights", read_sendump(base / "sendump"))
+    with open(base / "mdef", "rb") as fh:
+        binary = fh.read(4) == b"BMDF"
+    if binary:
+        _run([_tool("pocketsphinx_mdef_convert"), "-text", str(base / "mdef"), str(d / "mdef.txt")],
+             "pocketsphinx_mdef_convert", work / "mdef.log")
+    else:
+        shutil.copy(base / "mdef", d / "mdef.txt")
+    return d
+
+
+# ---------------------------------------------------------------------------------------------------
+# Adaptation
+
+def _words(text: str, index: int) -> list[str]:
+    if not isinstance(text, str):
+        raise KnowbotError(f"recording {index}: its text must be a string, not {type(text).__name__}",
+                           field="text")
+    words = text.lower().replace(",", " ").replace(".", " ").replace("?", " ").replace("!", " ").split()
+    bad = [w for w in words if not _WORD.fullmatch(w)]
+    if bad:
+        raise KnowbotError(f"recording {index}: {bad[0]!r} is not a word (letters, apostrophes, hyphens)",
+                           field="text")
+    if not words:
+        raise KnowbotError(f"recording {index}: empty text", field="text")
+    return words
+
+
+def _dictionary(words: set[str], voice: str, extra: dict[str, str]) -> dict[str, str]:
+    from knowbot.language.speech import pronounce
+
+    known: dict[str, str] = {}
+    with open(default_dictionary(), encoding="utf-8") as fh:
+        for line in fh:
+            w, _, phones = line.partition(" ")
+            if w in words and w not in known:
+                known[w] = phones.strip()
+    for w in sorted(words - known.keys()):
+        known[w] = extra.get(w) or pronounce(w, voice)
+    return known
+
+
+def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, method: str = "map",
+          base: str | os.PathLike | None = None, voice: str = "en-us", words: dict[str, str] | None = None,
+          overwrite: bool = False, progress: bool | str = True) -> AdaptedModel:
+    """Adapts an acoustic model to the speaker of ``recordings``.
+
+    Args:
+        recordings: (audio, text) pairs; audio as :func:`knowbot.language.speech.load_audio` takes it
+            (a WAV path, WAV bytes, samples), text what was said.
+        out: the directory to write (it must not exist unless ``overwrite``).
+        method: ``"map"`` (a whole adapted model) or ``"mllr"`` (a transform of the base model).
+        base: the model to adapt (pocketsphinx's US English model by default).
+        voice: espeak-ng voice whose letter-to-sound rules pronounce words the dictionary lacks.
+        words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
+        overwrite: replace an adaptation already in ``out``.
+        progress: show progress on stderr for long runs (a string gives the title).
+
+    Returns:
+        the :class:`AdaptedModel`; ``knowbot-adaptation.json`` in ``out`` says the same.
+
+    Raises:
+        KnowbotError: no recordings, a recording that cannot be read or holds no speech (named by its
+            index), a text that is not words, the tools missing, ``out`` already an adaptation, no
+            recording aligned with its text. Nothing is left in ``out`` when it fails.
+    """
+    from knowbot.language.speech import SAMPLE_RATE, load_audio, prepare_audio, write_wav
+
+    if method not in METHODS:
+        raise KnowbotError(f"method must be one of {', '.join(METHODS)}, not {method!r}", field="method")
+    base_dir = Path(base) if base is not None else default_model()
+    _check_model(base_dir)
+    out_dir = Path(out)
+    if out_dir.exists() and not (out_dir.is_dir() and (overwrite or not any(out_dir.iterdir()))):
+        raise KnowbotError("already exists: choose another directory or overwrite", path=str(out_dir))
+    if out_dir.is_dir() and overwrite and any(out_dir.iterdir()) and not (out_dir / MANIFEST).is_file():
+        raise KnowbotError(f"exists and is not an adaptation (no {MANIFEST}): not overwritten", path=str(out_dir))
+    tools = {name: _tool(name) for name in ("sphinx_fe", "bw", "map_adapt" if method == "map" else "mllr_solve")}
+    items = list(recordings)
+    if not items:
+        raise KnowbotError("no recordings to adapt on", field="recordings")
+    title = progress if isinstance(progress, str) else "adapt"
+    prog = Progress(title, total=len(items) + 2) if progress else None
+
+    out_dir.parent.mkdir(parents=True, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="knowbot-adapt-", dir=out_dir.parent) as tmp:
+        work = Path(tmp)
+        train = _training_copy(base_dir, work)
+        audio_dir = work / "audio"
+        audio_dir.mkdir()
+        ids, lines, vocab, seconds = [], [], set(), 0.0
+        for i, (audio, text) in enumerate(items):
+            ws = _words(text, i)
+            try:
+                x = load_audio(audio)
+            except KnowbotError as e:
+                raise KnowbotError(f"recording {i}: {e}", field="recordings") from None
+            prepared = prepare_audio(x) if len(x) else None
+            if prepared is None or not int(np.abs(prepared[0].astype(np.int32)).max()) >= 64:
+                raise KnowbotError(f"recording {i} ({text!r}) holds no speech", field="recordings")
+            uid = f"u{i:03d}"
+            write_wav(audio_dir / f"{uid}.wav", prepared[0])
+            seconds += len(prepared[0]) / SAMPLE_RATE
+            ids.append(uid)
+            lines.append(f"<s> {' '.join(ws)} </s> ({uid})")
+            vocab.update(ws)
+            if prog:
+                prog.step(uid)
+        (work / "train.fileids").write_text("\n".join(ids) + "\n")
+        (work / "train.transcription").write_text("\n".join(lines) + "\n")
+        pron = _dictionary(vocab, voice, {k.lower(): v for k, v in (words or {}).items()})
+        (work / "train.dict").write_text("".join(f"{w} {p}\n" for w, p in sorted(pron.items())))
+
+        params = feat_params(base_dir)
+        _run([tools["sphinx_fe"], *(["-argfile", str(base_dir / "feat.params")] if params else []),
+              "-samprate", str(SAMPLE_RATE), "-c", str(work / "train.fileids"), "-di", str(audio_dir),
+              "-do", str(audio_dir), "-ei", "wav", "-eo", "mfc", "-mswav", "yes"], "sphinx_fe", work / "fe.log")
+        # bw waits 300 s for a feature file that is not there: every one must exist first
+        lost = [u for u in ids if not (audio_dir / f"{u}.mfc").is_file()]
+        if lost:
+            raise KnowbotError(f"sphinx_fe wrote no features for recording {int(lost[0][1:])}", field="recordings")
+        kind = params.get("-model", "cont")
+        ts2cb = {"ptm": ".ptm.", "semi": ".semi.", "cont": ".cont."}.get(kind, ".cont.")
+        feat = [a for k in ("-feat", "-svspec", "-agc", "-varnorm", "-lda", "-ldadim") if k in params
+                for a in (k, params[k] if k != "-lda" else str(base_dir / params[k]))]
+        accum = work / "accum"
+        accum.mkdir()
+        log = _run([tools["bw"], "-hmmdir", str(train), "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
+                    *feat, "-cmn", params.get("-cmn", "batch"), "-dictfn", str(work / "train.dict"),
+                    "-fdictfn", str(train / "noisedict"), "-ctlfn", str(work / "train.fileids"),
+                    "-lsnfn", str(work / "train.transcription"), "-cepdir", str(audio_dir), "-cepext", "mfc",
+                    "-accumdir", str(accum)], "bw (alignment)", work / "bw.log")
+        ignored = tuple(sorted(set(re.findall(r"(u\d{3,}) ignored", log))))
+        if len(ignored) == len(ids):
+            raise KnowbotError("no recording could be aligned with its text: are the texts what was said?",
+                               field="recordings")
+        if prog:
+            prog.step("alignment")
+
+        result = work / "model"
+        result.mkdir()
+        if method == "map":
+            for f in ("mdef", "feat.params", "noisedict"):
+                if (base_dir / f).is_file():
+                    shutil.copy(base_dir / f, result / f)
+            _run([tools["map_adapt"], "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
+                  "-meanfn", str(train / "means"), "-varfn", str(train / "variances"),
+                  "-mixwfn", str(train / "mixture_weights"), "-tmatfn", str(train / "transition_matrices"),
+                  "-accumdir", str(accum), "-mapmeanfn", str(result / "means"),
+                  "-mapvarfn", str(result / "variances"), "-mapmixwfn", str(result / "mixture_weights"),
+                  "-maptmatfn", str(result / "transition_matrices")], "map_adapt", work / "map.log")
+        else:
+            _run([tools["mllr_solve"], "-meanfn", str(train / "means"), "-varfn", str(train / "variances"),
+                  "-outmllrfn", str(result / "mllr_matrix"), "-accumdir", str(accum)], "mllr_solve",
+                 work / "mllr.log")
+        model = AdaptedModel(str(out_dir), method, str(base_dir.resolve()), len(ids), len(ids) - len(ignored),
+                             round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"))
+        (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
+        if out_dir.exists():
+            shutil.rmtree(out_dir)
+        os.replace(result, out_dir)
+        if prog:
+            prog.step(method)
+            prog.close() if hasattr(prog, "close") else None
+    return model
+
+
+def load_adapted(path: str | os.PathLike) -> AdaptedModel:
+    """The manifest of an adaptation directory. \\raises KnowbotError when it is not one."""
+    p = Path(path)
+    try:
+        d = json.loads((p / MANIFEST).read_text())
+        return AdaptedModel(str(p), d["method"], d["base"], int(d["utterances"]), int(d["aligned"]),
+                            float(d["seconds"]), tuple(d.get("ignored", ())), d.get("created", ""))
+    except FileNotFoundError:
+        raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
+    except (OSError, ValueError, KeyError, TypeError) as e:
+        raise KnowbotError(f"damaged {MANIFEST}: {e}", path=str(p)) from None
+
+
+def model_settings(model: str | os.PathLike) -> dict[str, str]:
+    """pocketsphinx settings that load ``model``: an acoustic model directory (``hmm``) or an
+    adaptation made by :func:`adapt` (``hmm``, and ``mllr`` for a transform).
+    \\raises KnowbotError when it is neither."""
+    p = Path(model)
+    if not p.is_dir():
+        raise KnowbotError("no such acoustic model or adaptation directory", path=str(p))
+    if (p / MANIFEST).is_file():
+        m = load_adapted(p)
+        if m.method == "mllr":
+            if not (p / "mllr_matrix").is_file():
+                raise KnowbotError("an MLLR adaptation without its mllr_matrix", path=str(p))
+            base = Path(m.base)
+            if not base.is_dir():
+                base = default_model()
+            _check_model(base)
+            return {"hmm": str(base), "mllr": str(p / "mllr_matrix")}
+    _check_model(p)
+    return {"hmm": str(p)}
