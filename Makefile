@@ -3,7 +3,8 @@ SHELL := /bin/bash
 .DEFAULT_GOAL := help
 
 APT_PACKAGES := build-essential cmake libpcl-dev libompl-dev libopencv-dev libeigen3-dev \
-                swi-prolog-nox graphviz espeak-ng sox python3-venv python3-dev
+                swi-prolog-nox graphviz espeak-ng sox python3-venv python3-dev \
+                sphinxtrain sphinxbase-utils pocketsphinx
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python

@@ -13,6 +13,10 @@ utterances (summed over the grammars) while rejecting at most --max-false of the
 sentences (`knowbot experiments run rejection`) and table-3.5's commands are not looked at.
 
     .venv/bin/python tools/calibrate_rejection.py [--max-false 0.04] [--grammars sample,commands] [--json cases.json]
+    .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled   # ADAPTED_MARGIN_OFFSET
+
+With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
+knowbot.experiments.speech.enrolled_model) and only the offset is chosen, for the shipped weights.
 """
 from __future__ import annotations
 
@@ -23,7 +27,7 @@ import json
 import numpy as np
 
 from knowbot.experiments.speech import VOICES, command_grammar, load_sentences, run_cases
-from knowbot.language.speech import Recognizer
+from knowbot.language.speech import MARGIN_WEIGHTS, Recognizer
 
 KEYS = ("score", "glob", "absorbed", "words", "worst")
 # the raw per-frame score ("score") is left out (weight 0): it falls with the noise level, and a margin
@@ -66,12 +70,24 @@ def main() -> int:
                     help="in-grammar rejection allowed on dev, on each grammar (default 0.04, under the 5 %% target)")
     ap.add_argument("--grammars", default="sample,commands", help="sample, commands or both (default)")
     ap.add_argument("--json", help="write the dev measurements here")
+    ap.add_argument("--adapted", metavar="DIR",
+                    help="recognise with each voice's speaker-adapted model (enrollment prompts, clean; made in DIR) "
+                         "and choose ADAPTED_MARGIN_OFFSET for the shipped weights")
     args = ap.parse_args()
     sets, dump = {}, []
+    models = {}
+    if args.adapted:
+        from pathlib import Path
+
+        from knowbot.experiments.speech import enrolled_model
+
+        models = {v: enrolled_model(v, Path(args.adapted) / v) for v in VOICES}
     for which in args.grammars.split(","):
         jsgf, sentences = dev_sets(which)
-        rec = Recognizer({"commands": jsgf})
-        cases, _ = run_cases(rec, sentences, "dev", VOICES, (None,), progress=f"calibrate {which}")
+        cases = []
+        for voices, kw in ([((v,), {"model": models[v]}) for v in VOICES] if models else [(VOICES, {})]):
+            rec = Recognizer({"commands": jsgf}, **kw)
+            cases += run_cases(rec, sentences, "dev", voices, (None,), progress=f"calibrate {which}")[0]
         feats = [(c.group == "in grammar", [c.recognition.scores[k] for k in KEYS] if c.recognition.scores else None)
                  for c in cases]
         sets[which] = ([f for i, f in feats if i], [f for i, f in feats if not i])
@@ -80,9 +96,17 @@ def main() -> int:
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(dump, fh, indent=1)
-    w, thr, rejected = choose(sets, args.max_false)
-    print("MARGIN_WEIGHTS =", dict(zip(KEYS, w)))
-    print(f"MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
+    if models:
+        w = tuple(MARGIN_WEIGHTS[k] for k in KEYS)
+        thr = min(sorted(np.dot(w, f) if f else -1e9 for f in ig)[int(args.max_false * len(ig))]
+                  for ig, _ in sets.values())
+        rejected = {g: sum(1 for f in og if not f or np.dot(w, f) < thr) for g, (_, og) in sets.items()}
+        print("MARGIN_WEIGHTS (shipped) =", dict(zip(KEYS, w)))
+        print(f"ADAPTED_MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
+    else:
+        w, thr, rejected = choose(sets, args.max_false)
+        print("MARGIN_WEIGHTS =", dict(zip(KEYS, w)))
+        print(f"MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
     for g, (ig, og) in sets.items():
         false = sum(1 for f in ig if not f or np.dot(w, f) < thr)
         print(f"{g}: dev {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions; out of grammar rejected "

@@ -149,7 +149,12 @@ THESIS_3_5 = {"WER": 0.258, "action F1": 84.82, "full command F1": 71.51}
 
 @register("table-3.5", "Table 3.5: action and full command recognition on text and on speech")
 def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int | None = None,
-              speech_every: int = 5) -> ExperimentResult:
+              speech_every: int = 5, adapted: bool = True) -> ExperimentResult:
+    """Action and full command recognition (thesis Table 3.5) on the corpus's text and on speech: every
+    ``speech_every``-th command synthesised by espeak-ng (en-us, en-gb; clean, 10 dB), recognised with
+    pocketsphinx's model and, with ``adapted``, with the voice's speaker-adapted model."""
+    import tempfile
+
     from knowbot.language.grammar import active_grammars
     from knowbot.language.parse import default_parser, tokenize
 
@@ -192,30 +197,57 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
             # contextual grammars (thesis §3.4.3): each command is heard on the grammar of its context,
             # the command grammar plus the context's (categorize, confirm, which place)
             contexts = sorted({c["context"] for c in cmds})
-            rec = Recognizer({ctx: to_jsgf(small, active_grammars([ctx] if ctx != "command" else []), name=ctx)
-                              for ctx in contexts})
+            grammars = {ctx: to_jsgf(small, active_grammars([ctx] if ctx != "command" else []), name=ctx)
+                        for ctx in contexts}
             spoken = cmds[::speech_every]
             notes.append(f"speech: every {speech_every}th command ({len(spoken)}), espeak-ng voices en-us and en-gb, "
                          "clean and with white noise at 10 dB SNR, recognised by pocketsphinx on the grammar of the "
                          f"command's context restricted to the corpus's names ({len(small.entries)} names)")
-            for voice, noise in (("en-us", None), ("en-gb", None), ("en-us", 10), ("en-gb", 10)):
-                hyp_of: dict[int, str] = {}
-                for ctx in contexts:
-                    idx = [i for i, c in enumerate(spoken) if c["context"] == ctx]
-                    if not idx:
-                        continue
-                    rec.activate(ctx)
-                    res = speech_run([spoken[i]["text"] for i in idx], "", voices=(voice,), noise_db=(noise,),
-                                     recognizer=rec, progress=f"table-3.5 speech {voice} {noise or 'clean'} {ctx}")
-                    hyp_of.update({i: r[3] for i, r in zip(idx, res)})
-                hyps = [hyp_of[i] for i in range(len(spoken))]
-                items = [(c, parse_text(h, c["context"])) for c, h in zip(spoken, hyps)]
-                s = recognition_scores(items)
-                rows.append({"input": f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean"),
-                             "WER": wer([c["text"] for c in spoken], hyps),
-                             **{k: s[k] for k in ("action precision", "action recall", "action F1",
-                                                  "full command precision", "full command recall",
-                                                  "full command F1")}})
+            conditions = [(voice, noise, None) for voice, noise in (("en-us", None), ("en-gb", None),
+                                                                    ("en-us", 10), ("en-gb", 10))]
+            from knowbot.language.adapt import tools_missing
+
+            missing = tools_missing()
+            tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
+            if not adapted:
+                pass
+            elif missing:
+                notes.append("speaker-adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
+            else:
+                from knowbot.experiments.speech import enrolled_model
+
+                where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
+                for voice in ("en-us", "en-gb"):
+                    conditions.append((voice, None, enrolled_model(voice, where / voice,
+                                                                   progress=f"enrollment {voice}")))
+                for voice in ("en-us", "en-gb"):
+                    conditions.append((voice, 10, enrolled_model(voice, where / f"{voice}-10dB", noise_db=10,
+                                                                 progress=f"enrollment {voice}, clean + 10 dB")))
+                notes.append("adapted: pocketsphinx's model MAP-adapted to the voice (knowbot.language.adapt) on the 150 "
+                             "enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus command), read "
+                             "clean for the clean rows, clean and at 10 dB SNR (other noise seeds) for the noisy rows")
+            with tmp:
+                for voice, noise, model in conditions:
+                    rec = Recognizer(grammars, **({"model": model} if model is not None else {}))
+                    hyp_of: dict[int, str] = {}
+                    for ctx in contexts:
+                        idx = [i for i, c in enumerate(spoken) if c["context"] == ctx]
+                        if not idx:
+                            continue
+                        rec.activate(ctx)
+                        res = speech_run([spoken[i]["text"] for i in idx], "", voices=(voice,), noise_db=(noise,),
+                                         recognizer=rec, progress=f"table-3.5 speech {voice} {noise or 'clean'} "
+                                                                  f"{'adapted ' if model else ''}{ctx}")
+                        hyp_of.update({i: r[3] for i, r in zip(idx, res)})
+                    hyps = [hyp_of[i] for i in range(len(spoken))]
+                    items = [(c, parse_text(h, c["context"])) for c, h in zip(spoken, hyps)]
+                    s = recognition_scores(items)
+                    rows.append({"input": f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean")
+                                 + (", adapted" if model is not None else ""),
+                                 "WER": wer([c["text"] for c in spoken], hyps),
+                                 **{k: s[k] for k in ("action precision", "action recall", "action F1",
+                                                      "full command precision", "full command recall",
+                                                      "full command F1")}})
     rows.append({"input": "thesis (speech)", "WER": THESIS_3_5["WER"], "action F1": THESIS_3_5["action F1"],
                  "full command F1": THESIS_3_5["full command F1"]})
     res = ExperimentResult(

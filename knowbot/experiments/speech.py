@@ -179,6 +179,30 @@ def speech_run(utterances: Sequence[str], jsgf: str, voices: Sequence[str] = VOI
     return out
 
 
+ENROLL_NOISE_SEED = 7_770_000
+"""Seeds the noise of enrollment copies (:func:`enrolled_model`), apart from the test utterances'."""
+
+
+def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,
+                   prompts: Sequence[str] | None = None, progress: bool | str = True) -> Path:
+    """An acoustic model adapted to espeak-ng's ``voice``: the speaker reads the enrollment prompts
+    (:func:`knowbot.language.adapt.enrollment_prompts`, none of them a corpus command or a rejection
+    sentence), padded as every test utterance is; with ``noise_db`` each prompt is read once clean and
+    once with white noise at that SNR (noise seeds apart from the tests'). MAP adaptation, written to
+    ``out_dir`` (replaced). Returns the directory, for ``Recognizer(model=...)``."""
+    from knowbot.language.adapt import adapt, enrollment_prompts
+
+    texts = list(prompts) if prompts is not None else enrollment_prompts()
+    recs = []
+    for i, t in enumerate(texts):
+        x = _utterance_audio(t, voice)
+        recs.append((x, t))
+        if noise_db is not None:
+            recs.append((add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i), t))
+    adapt(recs, out_dir, voice=voice, overwrite=True, progress=progress)
+    return Path(out_dir)
+
+
 # ---------------------------------------------------------------------------------------------------
 # The rejection experiment
 
@@ -243,15 +267,17 @@ def _pct(k: int, n: int) -> float | None:
     return None if n == 0 else round(100.0 * k / n, 1)
 
 
-def oracle_threshold(cases: Iterable[_Case], max_false_rejection: float = 0.05) -> tuple[float | None, float | None]:
+def oracle_threshold(cases: Iterable[_Case], max_false_rejection: float = 0.05,
+                     weights: dict[str, float] | None = None) -> tuple[float | None, float | None]:
     """The margin threshold that rejects at most ``max_false_rejection`` of the in-grammar cases,
-    and the % of out-of-grammar cases it rejects (cases rejected before the margin count as rejected)."""
+    and the % of out-of-grammar cases it rejects (cases rejected before the margin count as rejected);
+    the margin with ``weights`` (the base model's by default)."""
     from knowbot.language.speech import Recognizer
 
     cs = list(cases)
-    ig = sorted(Recognizer.margin(c.recognition.scores) if c.recognition.scores else -1e9
+    ig = sorted(Recognizer.margin(c.recognition.scores, weights) if c.recognition.scores else -1e9
                 for c in cs if c.group == "in grammar")
-    og = [Recognizer.margin(c.recognition.scores) if c.recognition.scores else -1e9
+    og = [Recognizer.margin(c.recognition.scores, weights) if c.recognition.scores else -1e9
           for c in cs if c.group != "in grammar"]
     if not ig or not og:
         return None, None
@@ -260,116 +286,123 @@ def oracle_threshold(cases: Iterable[_Case], max_false_rejection: float = 0.05) 
     return round(thr, 2), _pct(sum(m < thr for m in og), len(og))
 
 
-@register("rejection", "Out-of-grammar rejection on espeak-ng speech: OOG rejected vs in-grammar wrongly rejected")
-def rejection(data: Path, out: Path | None) -> ExperimentResult:
-    from knowbot.language.speech import MARGIN_OFFSET, Recognizer, espeak_available
-
-    if not espeak_available():
-        raise KnowbotError("the rejection experiment needs espeak-ng: `apt-get install espeak-ng`")
-    sentences = load_sentences()
-    jsgf, source = command_grammar()
-    rec = Recognizer({"commands": jsgf})
-    t0 = time.process_time()
-    cases, dropped = run_cases(rec, sentences, "test", VOICES, (None, 10), progress="rejection")
-    cpu = time.process_time() - t0
-    audio = sum(c.recognition.seconds for c in cases)
-    rows: list[dict[str, Any]] = []
+def _block(cases: list[_Case], grammar: str, model: str, rows: list[dict[str, Any]], summary: dict[str, Any],
+           prefix: str, weights: dict[str, float] | None) -> None:
+    """Rows (per noise, set and voice) and summary figures (per noise) of one grammar x model block."""
     groups = ["in grammar"] + sorted({c.group for c in cases if c.group != "in grammar"})
-    for snr in (None, 10):
+    for snr in sorted({c.noise_db for c in cases}, key=lambda n: -1 if n is None else n):
         for g in groups:
             for v in VOICES:
                 cs = [c for c in cases if c.group == g and c.voice == v and c.noise_db == snr]
                 if not cs:
                     continue
-                rej = sum(c.recognition.rejected for c in cs)
-                row = {"grammar": "sample", "noise": "clean" if snr is None else f"white {snr} dB", "set": g, "voice": v,
-                       "utterances": len(cs), "rejected %": _pct(rej, len(cs))}
+                row = {"grammar": grammar, "model": model, "noise": "clean" if snr is None else f"white {snr} dB",
+                       "set": g, "voice": v, "utterances": len(cs),
+                       "rejected %": _pct(sum(c.recognition.rejected for c in cs), len(cs))}
                 if g == "in grammar":
                     row["correct %"] = _pct(sum(c.recognition.text == c.text and not c.recognition.rejected
                                                 for c in cs), len(cs))
                 rows.append(row)
-    summary: dict[str, Any] = {"grammar": source}
-    for snr in (None, 10):
         tag = "clean" if snr is None else f"{snr} dB"
         cs = [c for c in cases if c.noise_db == snr]
         ig = [c for c in cs if c.group == "in grammar"]
         og = [c for c in cs if c.group != "in grammar"]
-        summary[f"OOG rejected % ({tag})"] = _pct(sum(c.recognition.rejected for c in og), len(og))
-        summary[f"in-grammar wrongly rejected % ({tag})"] = _pct(sum(c.recognition.rejected for c in ig), len(ig))
-        summary[f"in-grammar WER ({tag})"] = round(wer([c.text for c in ig], [c.recognition.text for c in ig]), 4)
-        thr, oog_at = oracle_threshold(cs)
-        summary[f"oracle margin threshold ({tag}; 5 % in-grammar rejected)"] = thr
-        summary[f"OOG rejected % at the oracle threshold ({tag})"] = oog_at
-    clean_oog = summary["OOG rejected % (clean)"] or 0.0
-    clean_ig = summary["in-grammar wrongly rejected % (clean)"]
-    summary["target"] = ">= 90 % OOG rejected, <= 5 % in-grammar rejected (clean)"
-    summary["target met"] = "yes" if clean_oog >= 90.0 and clean_ig is not None and clean_ig <= 5.0 else "no"
-    # the same measure on the language package's command grammar (the whole taxonomy's names, as the robot
-    # hears with): its in-grammar utterances are table-3.5's spoken corpus commands of the command context
-    big_notes: list[str] = []
+        summary[f"{prefix}OOG rejected % ({tag})"] = _pct(sum(c.recognition.rejected for c in og), len(og))
+        summary[f"{prefix}in-grammar wrongly rejected % ({tag})"] = _pct(sum(c.recognition.rejected for c in ig),
+                                                                         len(ig))
+        summary[f"{prefix}in-grammar WER ({tag})"] = round(wer([c.text for c in ig], [c.recognition.text for c in ig]), 4)
+        thr, oog_at = oracle_threshold(cs, weights=weights)
+        summary[f"{prefix}OOG rejected % at the oracle threshold ({tag}; 5 % in-grammar rejected)"] = oog_at
+        if snr is None:
+            oog, igr = summary[f"{prefix}OOG rejected % (clean)"] or 0.0, summary[f"{prefix}in-grammar wrongly rejected % (clean)"]
+            summary[f"{prefix}target met (clean)"] = "yes" if oog >= 90.0 and igr is not None and igr <= 5.0 else "no"
+
+
+@register("rejection", "Out-of-grammar rejection on espeak-ng speech: OOG rejected vs in-grammar wrongly rejected")
+def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> ExperimentResult:
+    """The held-out sentences of ``speech_rejection.yaml`` on its sample grammar (clean and 10 dB) and
+    on the language package's command grammar (clean), with pocketsphinx's model and, with ``adapted``,
+    with each voice's speaker-adapted model (:func:`enrolled_model`: the enrollment prompts read clean,
+    for clean speech; clean and at 10 dB, for noisy speech)."""
+    import tempfile
+
+    from knowbot.language.adapt import tools_missing
+    from knowbot.language.speech import ADAPTED_MARGIN_WEIGHTS, MARGIN_OFFSET, Recognizer, espeak_available
+
+    if not espeak_available():
+        raise KnowbotError("the rejection experiment needs espeak-ng: `apt-get install espeak-ng`")
+    sentences = load_sentences()
+    jsgf, source = command_grammar()
     big, big_source = command_grammar("commands")
-    if big_source != source:
-        from knowbot.experiments.language import load_corpus
+    from knowbot.experiments.language import load_corpus
 
-        rec_big = Recognizer({"commands": big})
-        spoken = [c["text"] for c in load_corpus()[::5] if c["context"] == "command"]
-        big_sentences = {"test": {"in_grammar": spoken, "out_of_grammar": sentences["test"]["out_of_grammar"]}}
-        t1 = time.process_time()
-        big_cases, big_dropped = run_cases(rec_big, big_sentences, "test", VOICES, (None,),
-                                           progress="rejection, command grammar")
-        big_cpu = time.process_time() - t1
-        for g in ["in grammar"] + sorted({c.group for c in big_cases if c.group != "in grammar"}):
-            for v in VOICES:
-                cs = [c for c in big_cases if c.group == g and c.voice == v]
-                if cs:
-                    row = {"grammar": "command", "noise": "clean", "set": g, "voice": v, "utterances": len(cs),
-                           "rejected %": _pct(sum(c.recognition.rejected for c in cs), len(cs))}
-                    if g == "in grammar":
-                        row["correct %"] = _pct(sum(c.recognition.text == c.text and not c.recognition.rejected
-                                                    for c in cs), len(cs))
-                    rows.append(row)
-        ig = [c for c in big_cases if c.group == "in grammar"]
-        og = [c for c in big_cases if c.group != "in grammar"]
-        summary["command grammar"] = big_source
-        summary["command grammar: OOG rejected % (clean)"] = _pct(sum(c.recognition.rejected for c in og), len(og))
-        summary["command grammar: in-grammar wrongly rejected % (clean)"] = _pct(
-            sum(c.recognition.rejected for c in ig), len(ig))
-        summary["command grammar: in-grammar WER (clean)"] = round(
-            wer([c.text for c in ig], [c.recognition.text for c in ig]), 4)
-        thr, oog_at = oracle_threshold(big_cases)
-        summary["command grammar: OOG rejected % at the oracle threshold (clean)"] = oog_at
-        b_oog = summary["command grammar: OOG rejected % (clean)"] or 0.0
-        b_ig = summary["command grammar: in-grammar wrongly rejected % (clean)"]
-        summary["target met (command grammar)"] = "yes" if b_oog >= 90.0 and b_ig is not None and b_ig <= 5.0 else "no"
-        big_audio = sum(c.recognition.seconds for c in big_cases)
-        summary["command grammar: recognition CPU x real time (both passes)"] = round(big_cpu / big_audio, 4) \
-            if big_audio else None
-        big_notes.append(f"command grammar ({len(big)} bytes of JSGF): {len(ig) // len(VOICES)} spoken corpus commands "
-                     "(every 5th of commands.yaml, command context, as table-3.5 speaks them) and the same held-out "
-                     "out-of-grammar sentences, clean")
-        for k, v in big_dropped.items():
-            if v:
-                big_notes.append(f"left out ({k} by the command grammar): " + "; ".join(v))
-    summary["margin offset (shipped)"] = MARGIN_OFFSET
-    summary["recognition CPU x real time (both passes)"] = round(cpu / audio, 4) if audio else None
-    notes = [f"{len(cases)} recognitions of held-out sentences (the 'test' part of speech_rejection.yaml); the "
-             "margin's weights and offset were chosen on the separate 'dev' part",
+    spoken = [c["text"] for c in load_corpus()[::5] if c["context"] == "command"]
+    big_sentences = {"test": {"in_grammar": spoken, "out_of_grammar": sentences["test"]["out_of_grammar"]}}
+    rows: list[dict[str, Any]] = []
+    summary: dict[str, Any] = {"grammar": source, "command grammar": big_source,
+                               "target": ">= 90 % OOG rejected, <= 5 % in-grammar rejected (clean)"}
+    notes = [f"{len(sentences['test']['in_grammar'])} in-grammar and the out-of-grammar held-out sentences (the 'test' "
+             "part of speech_rejection.yaml); the margin's weights and offset were chosen on the separate 'dev' part",
              "speech is espeak-ng's, voices en-us and en-gb, padded with 0.25 s of silence; noisy rows add white "
-             "noise at 10 dB SNR (speech level over noise power)"]
-    for k, v in dropped.items():
-        if v:
-            notes.append(f"left out ({k} by this grammar): " + "; ".join(v))
-    notes += big_notes
-    result = ExperimentResult("rejection", "Out-of-grammar rejection (espeak-ng speech, pocketsphinx JSGF + phone loop)",
-                              ["grammar", "noise", "set", "voice", "utterances", "rejected %", "correct %"], rows,
-                              summary,
-                              reference="issue 5 targets: >= 90 % of out-of-grammar utterances rejected with <= 5 % "
-                                        "of in-grammar ones rejected (the thesis reports no rejection figure)",
-                              notes=notes)
-    if out is not None:
-        import json
+             "noise at 10 dB SNR (speech level over noise power)",
+             f"command grammar ({len(big)} bytes of JSGF): the spoken corpus commands of the command context (every "
+             "5th of commands.yaml, as table-3.5 speaks them) and the same out-of-grammar sentences, clean"]
+    models: list[tuple[str, dict[tuple[str, float | None], dict[str, Any]]]] = [
+        ("pocketsphinx", {(v, n): {} for v in VOICES for n in (None, 10)})]
+    missing = tools_missing()
+    tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
+    if adapted and missing:
+        notes.append("speaker-adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
+    elif adapted:
+        where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
+        clean = {v: enrolled_model(v, where / v, progress=f"enrollment {v}") for v in VOICES}
+        noisy = {v: enrolled_model(v, where / f"{v}-10dB", noise_db=10, progress=f"enrollment {v}, clean + 10 dB")
+                 for v in VOICES}
+        models.append(("adapted", {**{(v, None): {"model": clean[v]} for v in VOICES},
+                                   **{(v, 10): {"model": noisy[v]} for v in VOICES}}))
+        notes.append("adapted: MAP adaptation of pocketsphinx's model to each voice on the 150 enrollment prompts "
+                     "(knowbot/language/data/enrollment.txt), read clean for the clean rows, clean and at 10 dB "
+                     "(other noise seeds) for the noisy rows; the margin is the adapted models' "
+                     "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET)")
+    t_cpu = {"sample": 0.0, "command": 0.0}
+    t_audio = {"sample": 0.0, "command": 0.0}
+    dropped_all: dict[str, list[str]] = {}
+    with tmp:
+        for model, kws in models:
+            weights = ADAPTED_MARGIN_WEIGHTS if model == "adapted" else None
+            for grammar, g_jsgf, sents, noises in (("sample", jsgf, sentences, (None, 10)),
+                                                   ("command", big, big_sentences, (None,))):
+                cases: list[_Case] = []
+                for v in VOICES:
+                    for snr in noises:
+                        rec = Recognizer({"commands": g_jsgf}, **kws[(v, snr)])
+                        t0 = time.process_time()
+                        cs, dropped = run_cases(rec, sents, "test", (v,), (snr,),
+                                                progress=f"rejection, {grammar} grammar, {model}, {v}, "
+                                                         f"{'clean' if snr is None else f'{snr} dB'}")
+                        t_cpu[grammar] += time.process_time() - t0
+                        t_audio[grammar] += sum(c.recognition.seconds for c in cs)
+                        cases += cs
+                        for k, items in dropped.items():
+                            dropped_all.setdefault(f"{k} by the {grammar} grammar", items)
+                prefix = ("" if grammar == "sample" else "command grammar: ") + ("adapted: " if model == "adapted" else "")
+                _block(cases, grammar, model, rows, summary, prefix, weights)
+                if model == "pocketsphinx" and grammar == "sample" and out is not None:
+                    import json
 
-        (out / "rejection_cases.json").write_text(json.dumps(
-            [{"text": c.text, "set": c.group, "voice": c.voice, "noise_db": c.noise_db,
-              **c.recognition.to_dict(), "scores": c.recognition.scores} for c in cases], indent=1))
-    return result
+                    (out / "rejection_cases.json").write_text(json.dumps(
+                        [{"text": c.text, "set": c.group, "voice": c.voice, "noise_db": c.noise_db,
+                          **c.recognition.to_dict(), "scores": c.recognition.scores} for c in cases], indent=1))
+    summary["margin offset (shipped)"] = MARGIN_OFFSET
+    for g in ("sample", "command"):
+        summary[f"recognition CPU x real time, {g} grammar (both passes)"] = \
+            round(t_cpu[g] / t_audio[g], 4) if t_audio[g] else None
+    for k, v in dropped_all.items():
+        if v:
+            notes.append(f"left out ({k}): " + "; ".join(v))
+    return ExperimentResult("rejection", "Out-of-grammar rejection (espeak-ng speech, pocketsphinx JSGF + phone loop)",
+                            ["grammar", "model", "noise", "set", "voice", "utterances", "rejected %", "correct %"], rows,
+                            summary,
+                            reference="issue 5 targets: >= 90 % of out-of-grammar utterances rejected with <= 5 % "
+                                      "of in-grammar ones rejected (the thesis reports no rejection figure)",
+                            notes=notes)

@@ -25,6 +25,7 @@ The tools come from Debian's ``sphinxtrain``, ``sphinxbase-utils`` and ``pockets
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import re
@@ -35,7 +36,7 @@ import tempfile
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any, Iterable, Sequence
+from typing import Any, Iterable, Iterator, Sequence
 
 import numpy as np
 
@@ -55,14 +56,19 @@ _TOOLS = {
     "mllr_solve": ("sphinxtrain", "/usr/lib/sphinxtrain/mllr_solve"),
 }
 _MODEL_FILES = ("means", "variances", "transition_matrices", "mdef", "feat.params", "noisedict")
+MAX_FRAMES_PER_STATE = 8.0
+"""A recording whose alignment gives more 10 ms frames per HMM state than this is taken for one whose
+text was not what was said (about 2 for read prompts; 16 for a sentence given the text "yes")."""
 _WORD = re.compile(r"[a-z](?:[a-z'\-]*[a-z])?|[a-z]")
 
 
 @dataclass(frozen=True)
 class AdaptedModel:
     """What :func:`adapt` made: ``path`` (the directory), ``method``, the ``base`` model it adapted,
-    the number of ``utterances`` given and ``aligned`` (those bw could align with their text), their
-    ``seconds`` of audio, and the utterances bw ``ignored`` (their ids, ``u000`` for the first)."""
+    (``"default"``: pocketsphinx's US English model), the number of ``utterances`` given and
+    ``aligned`` (those bw could align with their text), their ``seconds`` of audio, and those
+    ``ignored`` (their ids, ``u000`` for the first): bw could not align them, or their alignment
+    stretched the text over far too much audio (:data:`MAX_FRAMES_PER_STATE`)."""
 
     path: str
     method: str
@@ -193,8 +199,9 @@ def read_sendump(path: str | os.PathLike) -> np.ndarray:
 
 
 def write_s3(path: str | os.PathLike, array: np.ndarray) -> None:
-    """Writes a Sphinx-III float parameter file (header, byte-order mark, dimensions, data, checksum),
-    as SphinxTrain writes mixture weights (``s3mixw_io.c``)."""
+    """Writes a Sphinx-III float parameter file: the header (padded so the data starts on a 4-byte
+    boundary, as SphinxTrain's s3file.py pads it), byte-order mark, dimensions, data and the checksum
+    SphinxTrain's readers verify (``bio.c``: over the dimensions and the data)."""
     a = np.ascontiguousarray(array, dtype="<f4")
     head = b"s3\nversion 1.0\nchksum0 yes\n"
     pad = (len(head) + len(b"endhdr\n")) & 3
@@ -262,6 +269,23 @@ def _dictionary(words: set[str], voice: str, extra: dict[str, str]) -> dict[str,
     return known
 
 
+@contextlib.contextmanager
+def _parent_made(out: Path) -> Iterator[None]:
+    """Makes ``out``'s missing parent directories for the block, and removes them again (when still
+    empty) if it fails, so a failed adaptation leaves no directory behind."""
+    made = [d for d in (out.parent, *out.parent.parents) if not d.exists()]  # deepest first
+    out.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        yield
+    except BaseException:
+        for d in made:
+            try:
+                d.rmdir()
+            except OSError:
+                break
+        raise
+
+
 def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, method: str = "map",
           base: str | os.PathLike | None = None, voice: str = "en-us", words: dict[str, str] | None = None,
           overwrite: bool = False, progress: bool | str = True) -> AdaptedModel:
@@ -304,8 +328,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     title = progress if isinstance(progress, str) else "adapt"
     prog = Progress(title, total=len(items) + 2) if progress else None
 
-    out_dir.parent.mkdir(parents=True, exist_ok=True)
-    with tempfile.TemporaryDirectory(prefix="knowbot-adapt-", dir=out_dir.parent) as tmp:
+    with _parent_made(out_dir), tempfile.TemporaryDirectory(prefix="knowbot-adapt-", dir=out_dir.parent) as tmp:
         work = Path(tmp)
         train = _training_copy(base_dir, work)
         audio_dir = work / "audio"
@@ -345,17 +368,31 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         ts2cb = {"ptm": ".ptm.", "semi": ".semi.", "cont": ".cont."}.get(kind, ".cont.")
         feat = [a for k in ("-feat", "-svspec", "-agc", "-varnorm", "-lda", "-ldadim") if k in params
                 for a in (k, params[k] if k != "-lda" else str(base_dir / params[k]))]
+        def align(fileids: Path, transcription: Path, accum: Path) -> str:
+            accum.mkdir()
+            return _run([tools["bw"], "-hmmdir", str(train), "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
+                         *feat, "-cmn", params.get("-cmn", "batch"), "-dictfn", str(work / "train.dict"),
+                         "-fdictfn", str(train / "noisedict"), "-ctlfn", str(fileids), "-lsnfn", str(transcription),
+                         "-cepdir", str(audio_dir), "-cepext", "mfc", "-accumdir", str(accum)],
+                        "bw (alignment)", work / f"{accum.name}.log")
+
         accum = work / "accum"
-        accum.mkdir()
-        log = _run([tools["bw"], "-hmmdir", str(train), "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
-                    *feat, "-cmn", params.get("-cmn", "batch"), "-dictfn", str(work / "train.dict"),
-                    "-fdictfn", str(train / "noisedict"), "-ctlfn", str(work / "train.fileids"),
-                    "-lsnfn", str(work / "train.transcription"), "-cepdir", str(audio_dir), "-cepext", "mfc",
-                    "-accumdir", str(accum)], "bw (alignment)", work / "bw.log")
-        ignored = tuple(sorted(set(re.findall(r"(u\d{3,}) ignored", log))))
+        log = align(work / "train.fileids", work / "train.transcription", accum)
+        # bw ignores a text it cannot reach the end of (longer than the audio), but aligns a short text
+        # with long audio by stretching its states: a recording of a sentence with the text "yes" gives
+        # 16 frames a state, a text that was said about 2. Those are taken out and the rest aligned again.
+        stretched = {u for u, frames, states in re.findall(r"utt>\s+\d+\s+(u\d{3,})\s+(\d+)\s+\d+\s+(\d+)", log)
+                     if int(states) > 0 and int(frames) / int(states) > MAX_FRAMES_PER_STATE}
+        ignored = tuple(sorted(set(re.findall(r"(u\d{3,}) ignored", log)) | stretched))
         if len(ignored) == len(ids):
             raise KnowbotError("no recording could be aligned with its text: are the texts what was said?",
                                field="recordings")
+        if stretched:
+            keep = [k for k, u in enumerate(ids) if u not in ignored]
+            (work / "kept.fileids").write_text("".join(ids[k] + "\n" for k in keep))
+            (work / "kept.transcription").write_text("".join(lines[k] + "\n" for k in keep))
+            accum = work / "accum_kept"
+            align(work / "kept.fileids", work / "kept.transcription", accum)
         if prog:
             prog.step("alignment")
 
@@ -375,7 +412,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             _run([tools["mllr_solve"], "-meanfn", str(train / "means"), "-varfn", str(train / "variances"),
                   "-outmllrfn", str(result / "mllr_matrix"), "-accumdir", str(accum)], "mllr_solve",
                  work / "mllr.log")
-        model = AdaptedModel(str(out_dir), method, str(base_dir.resolve()), len(ids), len(ids) - len(ignored),
+        base_name = "default" if base is None else str(base_dir.resolve())
+        model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
                              round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"))
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
@@ -383,7 +421,6 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         os.replace(result, out_dir)
         if prog:
             prog.step(method)
-            prog.close() if hasattr(prog, "close") else None
     return model
 
 
@@ -412,9 +449,7 @@ def model_settings(model: str | os.PathLike) -> dict[str, str]:
         if m.method == "mllr":
             if not (p / "mllr_matrix").is_file():
                 raise KnowbotError("an MLLR adaptation without its mllr_matrix", path=str(p))
-            base = Path(m.base)
-            if not base.is_dir():
-                base = default_model()
+            base = default_model() if m.base == "default" else Path(m.base)
             _check_model(base)
             return {"hmm": str(base), "mllr": str(p / "mllr_matrix")}
     _check_model(p)

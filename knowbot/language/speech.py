@@ -655,6 +655,17 @@ MARGIN_OFFSET = -40.8
 MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""
 
+# The margin for a speaker-adapted model (``Recognizer(model=...)`` on an adaptation made by
+# knowbot.language.adapt): its in-grammar paths score much closer to the phone loop, so the measurements
+# separate differently. Chosen by ``tools/calibrate_rejection.py --adapted`` on the same development
+# sentences, each voice recognised with its model adapted on the enrollment prompts (clean): 99.0 % of
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones on the sample grammar's dev, 93.3 %
+# with 0 % on the command grammar's (the base margin on the same recognitions: 98.0 % / 3.8 % and
+# 76.7 % / 0 %).
+ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -100.0, "words": 0.25,
+                                            "worst": 0.0}
+ADAPTED_MARGIN_OFFSET = -6.3
+
 
 NOISE_FLOOR = 30.0
 """RMS (int16 units, -61 dBFS) of a fixed Gaussian noise floor added to the audio before decoding.
@@ -843,10 +854,13 @@ class Recognizer:
                         fsgusealtpron=bool(alt_pronunciations), compallsen=True, pip=float(phone_penalty),
                         topn=int(gaussians), maxhmmpf=int(max_hmms))
         self.model = None if model is None else str(model)
+        self.margin_weights, self.margin_offset = dict(MARGIN_WEIGHTS), MARGIN_OFFSET
         if model is not None:
-            from knowbot.language.adapt import model_settings
+            from knowbot.language.adapt import MANIFEST, model_settings
 
             settings.update(model_settings(model))
+            if (Path(model) / MANIFEST).is_file():
+                self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
@@ -1113,14 +1127,17 @@ class Recognizer:
         return (h.hypstr, float(score)), nfr, segs
 
     @staticmethod
-    def margin(scores: Mapping[str, float]) -> float:
-        """The rejection margin: ``MARGIN_WEIGHTS`` applied to the measurements of :func:`_measure`."""
-        return float(sum(MARGIN_WEIGHTS[k] * scores[k] for k in MARGIN_WEIGHTS))
+    def margin(scores: Mapping[str, float], weights: Mapping[str, float] | None = None) -> float:
+        """The rejection margin: ``weights`` (``MARGIN_WEIGHTS`` by default) applied to the measurements
+        of :func:`_measure`."""
+        w = MARGIN_WEIGHTS if weights is None else weights
+        return float(sum(w[k] * scores[k] for k in w))
 
-    @classmethod
-    def confidence(cls, scores: Mapping[str, float]) -> float:
-        """Confidence 0..1 from the measurements: a logistic of the margin around ``MARGIN_OFFSET``."""
-        z = (cls.margin(scores) - MARGIN_OFFSET) / MARGIN_SCALE
+    def confidence(self, scores: Mapping[str, float]) -> float:
+        """Confidence 0..1 from the measurements: a logistic of the margin around the offset, with the
+        weights and offset of this recogniser's model (``margin_weights``, ``margin_offset``: the base
+        model's ``MARGIN_*`` or a speaker adaptation's ``ADAPTED_MARGIN_*``)."""
+        z = (self.margin(scores, self.margin_weights) - self.margin_offset) / MARGIN_SCALE
         return 1.0 / (1.0 + math.exp(-max(-50.0, min(50.0, z))))
 
 

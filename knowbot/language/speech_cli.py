@@ -1,4 +1,5 @@
-"""``knowbot listen`` (speech recognition of a WAV file) and ``knowbot say`` (speech synthesis).
+"""``knowbot listen`` (speech recognition of a WAV file), ``knowbot say`` (speech synthesis) and
+``knowbot adapt`` (the recogniser adapted to one speaker, :mod:`knowbot.language.adapt`).
 
 Exit statuses of ``listen``: 0 recognised, 1 rejected (out of grammar, silence, too long: the JSON
 says why), 2 bad input, as for every command.
@@ -7,15 +8,16 @@ from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, Iterator
 
 from knowbot.errors import KnowbotError
 
 
 def register(sub: Any, parser_class: type) -> None:
-    """Adds ``knowbot listen`` and ``knowbot say``."""
+    """Adds ``knowbot listen``, ``knowbot say`` and ``knowbot adapt``."""
     li = sub.add_parser("listen", help="recognise a spoken command in a WAV file (pocketsphinx, offline)",
                         description="Recognise a spoken command in a WAV file (any sample rate, mono or stereo) "
                                     "on the command grammar, or on a JSGF file. Out-of-grammar speech is "
@@ -28,6 +30,8 @@ def register(sub: Any, parser_class: type) -> None:
     li.add_argument("--threshold", type=float, default=0.5, help="confidence below which to reject (0..1, default 0.5)")
     li.add_argument("--stream", action="store_true",
                     help="split the recording into utterances and recognise each (one JSON document per line with --json)")
+    li.add_argument("--model", metavar="DIR",
+                    help="recognise with this acoustic model or speaker adaptation (made by knowbot adapt)")
     li.add_argument("--json", action="store_true", help='print {"text", "confidence", "rejected", "frames", ...}')
     li.set_defaults(func=_listen)
 
@@ -41,6 +45,31 @@ def register(sub: Any, parser_class: type) -> None:
     sa.add_argument("--list-voices", action="store_true", help="list the English voices and variants and exit")
     sa.add_argument("--json", action="store_true")
     sa.set_defaults(func=_say)
+
+    ad = sub.add_parser("adapt", help="adapt the speech recogniser to one speaker (MAP or MLLR, SphinxTrain)",
+                        description="Adapt pocketsphinx's acoustic model to one speaker from read enrollment "
+                                    "prompts, with SphinxTrain's tools: your recordings (--recordings RDIR: "
+                                    "NAME.wav files, each with NAME.txt saying what was said; --prompts-list "
+                                    "prints the sentences to read), or a synthetic espeak-ng speaker (--voice). "
+                                    "Then: knowbot listen X.wav --model DIR.")
+    src = ad.add_mutually_exclusive_group()
+    src.add_argument("--voice", metavar="VOICE",
+                     help="a synthetic speaker: espeak-ng reads every prompt in this voice (e.g. en-us, en-gb)")
+    src.add_argument("--recordings", metavar="RDIR", help="your recordings: RDIR/NAME.wav with RDIR/NAME.txt")
+    src.add_argument("--prompts-list", action="store_true",
+                     help="print the prompts to read, numbered (the names to record them under), and exit")
+    ad.add_argument("-o", "--out", metavar="DIR", help="the model directory to write")
+    ad.add_argument("--method", choices=("map", "mllr"), default="map",
+                    help="map: a whole adapted model (default); mllr: one transform of the base model's means")
+    ad.add_argument("--prompts", metavar="FILE",
+                    help="the prompts, one sentence a line (default: the 150 enrollment prompts)")
+    ad.add_argument("--noise-db", type=float, metavar="SNR",
+                    help="with --voice: also adapt on a copy of every prompt with white noise at this SNR (dB)")
+    ad.add_argument("--write-texts", metavar="RDIR",
+                    help="with --prompts-list: write RDIR/NNN.txt for every prompt, to record NNN.wav next to it")
+    ad.add_argument("--overwrite", action="store_true", help="replace an adaptation already in DIR")
+    ad.add_argument("--json", action="store_true", help="print the adaptation's manifest (knowbot-adaptation.json)")
+    ad.set_defaults(func=_adapt)
 
 
 def frames_for(text: str) -> list[dict[str, Any]]:
@@ -90,7 +119,7 @@ def _listen(args: argparse.Namespace) -> int:
     from knowbot.language.speech import Recognizer
 
     jsgf, name = _grammar_text(args)
-    rec = Recognizer({name: jsgf}, threshold=args.threshold)
+    rec = Recognizer({name: jsgf}, threshold=args.threshold, model=args.model)
     results = list(rec.recognize_stream(args.wav)) if args.stream else [rec.recognize(args.wav)]
     docs = []
     for r in results:
@@ -152,3 +181,152 @@ def _say(args: argparse.Namespace) -> int:
     else:
         print(text)
     return 0
+
+
+# ---------------------------------------------------------------------------------------------------
+# knowbot adapt
+
+ENROLL_NOISE_SEED = 7_770_000
+"""Seeds the white noise of the noisy enrollment copies (``--noise-db``), apart from test utterances'."""
+
+
+def _adapt(args: argparse.Namespace) -> int:
+    from knowbot.language.adapt import enrollment_prompts
+
+    if args.prompts_list:
+        for opt, given in (("-o", args.out), ("--noise-db", args.noise_db is not None),
+                           ("--overwrite", args.overwrite)):
+            if given:
+                raise KnowbotError(f"{opt} is not for --prompts-list", field=opt)
+        return _prompts_list(enrollment_prompts(args.prompts), args)
+    if args.write_texts:
+        raise KnowbotError("--write-texts goes with --prompts-list", field="--write-texts")
+    if args.voice is None and args.recordings is None:
+        raise KnowbotError("adapt to whom? give --recordings RDIR (your recordings; --prompts-list prints what "
+                           "to read) or --voice VOICE (a synthetic espeak-ng speaker)", field="recordings")
+    if not args.out:
+        raise KnowbotError("give the model directory to write: -o DIR", field="--out")
+    if args.recordings is not None:
+        for opt, given in (("--prompts", args.prompts), ("--noise-db", args.noise_db)):
+            if given is not None:
+                raise KnowbotError(f"{opt} is for --voice (a synthetic speaker), not --recordings", field=opt)
+        recordings, names = _recorded(Path(args.recordings))
+        voice = "en-us"
+    else:
+        recordings, names = _synthetic(enrollment_prompts(args.prompts), args.voice, args.noise_db)
+        voice = args.voice
+    model = _run_adapt(recordings, names, args, voice)
+
+    if args.json:
+        json.dump(model.to_dict(), sys.stdout, indent=2)
+        sys.stdout.write("\n")
+    else:
+        unaligned = f"; not aligned: {', '.join(_name(u, names) for u in model.ignored)}" if model.ignored else ""
+        print(f"adapted ({model.method}) on {model.aligned} of {model.utterances} utterances aligned "
+              f"({model.seconds:.1f} s) -> {model.path}{unaligned}; use it: knowbot listen X.wav --model {model.path}")
+    return 0
+
+
+def _name(uid: str, names: list[str]) -> str:
+    i = int(uid[1:])
+    return names[i] if 0 <= i < len(names) else uid
+
+
+def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voice: str) -> Any:
+    from knowbot.language.adapt import adapt
+
+    try:
+        return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
+                     progress=f"adapt {Path(args.out).name}")
+    except KnowbotError as e:  # adapt() names a recording by its index: say which one it is
+        m = re.match(r"recording (\d+)", e.problem)
+        if m is None or not int(m.group(1)) < len(names):
+            raise
+        problem = f"{names[int(m.group(1))]}{e.problem[m.end():]}"
+        raise KnowbotError(problem, path=e.path, field=e.field) from None
+
+
+def _prompts_list(prompts: list[str], args: argparse.Namespace) -> int:
+    width = max(3, len(str(len(prompts))))
+    items = [(f"{i:0{width}d}", t) for i, t in enumerate(prompts, 1)]
+    written = None
+    if args.write_texts:
+        written = Path(args.write_texts)
+        if written.exists() and not written.is_dir():
+            raise KnowbotError("not a directory", path=str(written))
+        clash = [n for n, t in items if (written / f"{n}.txt").exists()
+                 and (written / f"{n}.txt").read_text(encoding="utf-8", errors="replace").strip() != t]
+        if clash:
+            raise KnowbotError(f"{clash[0]}.txt already says something else: not overwritten (another "
+                               "speaker's texts? use an empty directory)", path=str(written))
+        written.mkdir(parents=True, exist_ok=True)
+        for n, t in items:
+            (written / f"{n}.txt").write_text(t + "\n", encoding="utf-8")
+    if args.json:
+        json.dump({"prompts": [{"name": n, "text": t} for n, t in items],
+                   "texts_written": None if written is None else str(written)}, sys.stdout, indent=2)
+        sys.stdout.write("\n")
+        return 0
+    for n, t in items:
+        print(f"{n}  {t}")
+    where = written if written is not None else "RDIR"
+    texts = (f"the texts are in {written}/NNN.txt" if written is not None
+             else "with NNN.txt holding its sentence (or --write-texts RDIR writes the .txt files)")
+    print(f"Read each sentence aloud and record it as {where}/NNN.wav (NNN its number above; a quiet room, "
+          f"any WAV format), {texts}; then: knowbot adapt -o DIR --recordings {where}")
+    return 0
+
+
+def _recorded(rdir: Path) -> tuple[list[tuple[Path, str]], list[str]]:
+    """The (WAV, text) pairs of a recordings directory, sorted by name, and the WAV names."""
+    if not rdir.is_dir():
+        raise KnowbotError("no such recordings directory", path=str(rdir))
+    wavs = {p.stem: p for p in rdir.iterdir() if p.is_file() and p.suffix.lower() == ".wav"}
+    txts = {p.stem: p for p in rdir.iterdir() if p.is_file() and p.suffix.lower() == ".txt"}
+    for stem in sorted(wavs):
+        if stem not in txts:
+            raise KnowbotError(f"{wavs[stem].name} has no {stem}.txt (what was said)", path=str(rdir))
+    for stem in sorted(txts):
+        if stem not in wavs:
+            raise KnowbotError(f"{txts[stem].name} has no recording {stem}.wav", path=str(rdir))
+    if not wavs:
+        raise KnowbotError("no recordings: NAME.wav files, each with NAME.txt saying what was said "
+                           "(knowbot adapt --prompts-list prints sentences to read)", path=str(rdir))
+    pairs = []
+    for stem in sorted(wavs):
+        try:
+            text = " ".join(txts[stem].read_text(encoding="utf-8").split())
+        except (OSError, UnicodeDecodeError) as e:
+            raise KnowbotError(f"cannot read the text: {e}", path=str(txts[stem])) from None
+        pairs.append((wavs[stem], text))
+    return pairs, [wavs[stem].name for stem in sorted(wavs)]
+
+
+def _synthetic(prompts: list[str], voice: str, noise_db: float | None) -> tuple[Iterator[tuple[Any, str]], list[str]]:
+    """A synthetic speaker's recordings: every prompt spoken by espeak-ng (with 0.25 s of silence either
+    side, as the experiments' test utterances), and with ``noise_db`` a noisy copy after each; made as
+    :func:`knowbot.language.adapt.adapt` reads them (after it has checked its other arguments)."""
+    from knowbot.language.speech import espeak_available
+
+    if not espeak_available():
+        raise KnowbotError("a synthetic speaker needs espeak-ng (apt-get install espeak-ng)", field="--voice")
+    if noise_db is not None and not -30 <= noise_db <= 60:
+        raise KnowbotError(f"--noise-db must be -30..60 dB, not {noise_db:g}", field="--noise-db")
+    names = []
+    for i in range(len(prompts)):
+        names.append(f"prompt {i + 1} ({voice})")
+        if noise_db is not None:
+            names.append(f"prompt {i + 1} ({voice}, {noise_db:g} dB)")
+
+    def recordings() -> Iterator[tuple[Any, str]]:
+        from knowbot.experiments.speech import _utterance_audio, add_noise
+        from knowbot.progress import Progress
+
+        prog = Progress(f"synthesise {voice}", total=len(prompts))
+        for i, text in enumerate(prompts):
+            x = _utterance_audio(text, voice)
+            yield x, text
+            if noise_db is not None:
+                yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i), text
+            prog.step(text)
+    return recordings(), names

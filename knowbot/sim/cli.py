@@ -21,6 +21,7 @@ def register(sub: Any, parser_class: type) -> None:
     d.add_argument("--voice", action="store_true",
                    help="spoken: the user's lines synthesised by espeak-ng and recognised by pocketsphinx on the "
                         "grammars of the active contexts, the robot's answers synthesised (WAVs in OUT/voice)")
+    _model_options(d, "OUT/voice_model")
     d.add_argument("--json", action="store_true")
     d.set_defaults(func=_demo)
     c = sub.add_parser("chat", help="talk to the simulated robot from the keyboard",
@@ -37,7 +38,28 @@ def register(sub: Any, parser_class: type) -> None:
                         "on the grammars of the active contexts; the robot answers aloud (the sound device when "
                         "there is one) and in WAV files in --voice-out")
     c.add_argument("--voice-out", default="out/chat_voice", help="where the robot's spoken answers are written")
+    _model_options(c, "VOICE_OUT/voice_model")
     c.set_defaults(func=_chat)
+
+
+def _model_options(p: Any, where: str) -> None:
+    g = p.add_mutually_exclusive_group()
+    g.add_argument("--enroll", action="store_true",
+                   help="with --voice: the simulated user (espeak-ng en-us) first reads the 150 enrollment prompts "
+                        f"and the robot adapts its acoustic model to that voice (MAP, about 15 s; written to {where}, "
+                        "made again on every run)")
+    g.add_argument("--voice-model", metavar="DIR",
+                   help="with --voice: recognise with this acoustic model or speaker adaptation (knowbot adapt)")
+
+
+def _check_voice_options(args: argparse.Namespace) -> None:
+    for flag, given in (("--enroll", args.enroll), ("--voice-model", args.voice_model is not None)):
+        if given and not args.voice:
+            raise KnowbotError("needs --voice", field=flag)
+    if args.voice_model is not None:  # a bad directory is reported before the tour starts
+        from knowbot.language.adapt import model_settings
+
+        model_settings(args.voice_model)
 
 
 def _world(name: str) -> Any:
@@ -51,8 +73,10 @@ def _demo(args: argparse.Namespace) -> int:
     from knowbot.progress import Progress
     from knowbot.sim.tour import run_tour
 
+    _check_voice_options(args)
     prog = Progress("demo tour", delay=1.0)
-    r = run_tour(_world(args.world), seed=args.seed, out=args.out, progress=prog.step, voice=args.voice)
+    r = run_tour(_world(args.world), seed=args.seed, out=args.out, progress=prog.step, voice=args.voice,
+                 enroll=args.enroll, voice_model=args.voice_model)
     doc = {"world": r.world, "commands": r.commands, "wall_seconds": round(r.wall_seconds, 2),
            "sim_seconds": round(r.sim_seconds, 1), "learned": r.learned, "outputs": r.outputs,
            "turns": [{"user": t.user, "robot": t.robot, "time": t.sim_time, "note": t.note}
@@ -61,7 +85,13 @@ def _demo(args: argparse.Namespace) -> int:
     heard = ""
     if args.voice:
         doc["heard_as_said"] = r.heard_as_said
+        doc["voice_model"] = r.enrollment["model"] if r.enrollment else args.voice_model
         heard = f"; {r.heard_as_said} of {r.commands} utterances recognised word for word"
+        if r.enrollment:
+            doc["enrollment"] = r.enrollment
+            heard += f" after enrollment ({r.enrollment['seconds']:.0f} s, model in {r.enrollment['model']})"
+        elif args.voice_model:
+            heard += f" with the acoustic model {args.voice_model}"
     text = (r.transcript() + f"\n\n{r.commands} commands in {r.wall_seconds:.1f} s of wall time "
             f"({r.sim_seconds:.0f} s simulated){heard}; learned {len(r.learned)} objects:\n"
             + "\n".join(f"  {x['label']:22s} {x['concept']:18s} ({x['true_object']}, {x['error_m']:.2f} m off)"
@@ -74,7 +104,19 @@ def _demo(args: argparse.Namespace) -> int:
 def _chat(args: argparse.Namespace) -> int:
     from knowbot.sim.tour import Tour
 
-    tour = Tour(_world(args.world), seed=args.seed, kb_dir=args.kb, voice=args.voice, voice_dir=args.voice_out)
+    _check_voice_options(args)
+    tour = Tour(_world(args.world), seed=args.seed, kb_dir=args.kb, voice=args.voice, voice_dir=args.voice_out,
+                voice_model=args.voice_model)
+    if args.enroll:
+        print("(the simulated user reads the enrollment prompts; the robot adapts to that voice)", flush=True)
+        try:
+            e = tour.enroll(Path(args.voice_out) / "voice_model")
+        except BaseException:
+            tour.kb.close()
+            raise
+        for r in e["robot"]:
+            print(f"ROBOT: {r}")
+        print(f"(adapted on {e['aligned']} of {e['prompts']} sentences in {e['seconds']:.0f} s: {e['model']})")
     known = len([i for i in tour.kb.instances() if tour.kb.concept(i["concept"])["top"] == "Object"
                  and not tour.kb.is_a(i["concept"], "Person")])
     print(f"knowbot chat: {args.world}; the robot knows {known} objects. Type a command, /help, or /quit.")

@@ -36,6 +36,7 @@ class TourResult:
     wall_seconds: float = 0.0
     sim_seconds: float = 0.0
     outputs: dict[str, str] = field(default_factory=dict)
+    enrollment: dict | None = None   # with --enroll: prompts read, what the robot said, the model, seconds
 
     @property
     def commands(self) -> int:
@@ -50,6 +51,13 @@ class TourResult:
 
     def transcript(self) -> str:
         out = []
+        e = self.enrollment
+        if e is not None:
+            out.append(f"[{0.0:6.1f} s] ENROLLMENT: the user reads {e['prompts']} sentences; the robot adapts its "
+                       f"acoustic model to the voice ({e['aligned']} aligned, {e['audio_seconds']:.0f} s of speech, "
+                       f"{e['seconds']:.0f} s of wall time)")
+            for r in e["robot"]:
+                out.append(f"{'':11s}ROBOT: {r}")
         for t in self.turns:
             out.append(f"[{t.sim_time:6.1f} s] USER:  {t.user}" + (f"   ({t.note})" if t.note else ""))
             if t.heard is not None:
@@ -71,7 +79,8 @@ class Tour:
     """A robot, a knowledge base that knows only the map, and one simulated user, in a world."""
 
     def __init__(self, world: Any, *, seed: int = 0, profile: Any = None, kb_dir: str | Path | None = None,
-                 voice: bool = False, voice_dir: str | Path | None = None) -> None:
+                 voice: bool = False, voice_dir: str | Path | None = None,
+                 voice_model: str | Path | None = None) -> None:
         from knowbot.behaviours.agent import Agent
         from knowbot.kb import KnowledgeBase
         from knowbot.sim.simulator import Simulation, perceive_pointed
@@ -91,10 +100,30 @@ class Tour:
                            view=lambda: getattr(getattr(self.sim, "last_tag", None), "view", None))
         self.result = TourResult(str(getattr(self.sim.world, "path", "")))
         self.voice = None
+        if voice_model is not None and not voice:
+            self.kb.close()
+            raise KnowbotError("an acoustic model (voice_model) needs voice", field="voice_model")
         if voice:  # the user speaks (espeak-ng), the robot listens (pocketsphinx) and answers aloud
             from knowbot.behaviours.voice import VoiceChannel
 
-            self.voice = VoiceChannel(self.agent, out_dir=voice_dir)
+            try:
+                self.voice = VoiceChannel(self.agent, out_dir=voice_dir, model=voice_model)
+            except BaseException:
+                self.kb.close()
+                raise
+
+    def enroll(self, model_dir: str | Path, prompts: list[str] | None = None, *,
+               progress: bool | str = True) -> dict:
+        """The user reads the enrollment prompts and the robot adapts its recogniser to their voice
+        (:meth:`knowbot.behaviours.voice.VoiceChannel.enroll`; the model goes to ``model_dir``); the
+        transcript begins with it. \\raises KnowbotError without voice, or when adaptation fails."""
+        if self.voice is None:
+            raise KnowbotError("enrollment needs voice", field="enroll")
+        e = self.voice.enroll(model_dir, prompts, progress=progress)
+        self.result.enrollment = {"prompts": e.prompts, "aligned": e.model.aligned,
+                                  "audio_seconds": e.model.seconds, "model": e.model.path,
+                                  "method": e.model.method, "robot": list(e.robot), "seconds": e.seconds}
+        return self.result.enrollment
 
     def say(self, text: str, note: str = "") -> list[str]:
         heard = conf = None
@@ -166,17 +195,47 @@ class Tour:
 
 
 def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = None,
-             progress: Any = None, voice: bool = False) -> TourResult:
+             progress: Any = None, voice: bool = False, enroll: bool = False,
+             voice_model: str | Path | None = None, enroll_prompts: list[str] | None = None) -> TourResult:
     """The scripted tour on a built-in world (office, home) or a world file. With ``out``, writes the
     transcript, the semantic map with what was learned, and the robot's path as PNGs. With ``voice``, the
     user's lines are spoken (espeak-ng) and recognised (pocketsphinx, on the grammars of the active
-    contexts), and the robot's answers synthesised: the WAV files go to ``out/voice``."""
+    contexts), and the robot's answers synthesised: the WAV files go to ``out/voice``.
+
+    With ``enroll`` (and ``voice``) the user first reads the enrollment prompts (``enroll_prompts``, by
+    default the 150 of :func:`knowbot.language.adapt.enrollment_prompts`) and the robot adapts its acoustic
+    model to the voice; the adaptation is made again on every run, into ``out/voice_model`` (a temporary
+    directory, removed when the tour ends, without ``out``). ``voice_model`` uses an adaptation made
+    before (``knowbot adapt``) instead.
+
+    Raises:
+        KnowbotError: ``enroll`` or ``voice_model`` without ``voice``, or both; a ``voice_model`` that is
+            not a model or an adaptation; adaptation failing.
+    """
+    import tempfile
+
     from knowbot.sim import WORLDS, world_path
 
+    if enroll and not voice:
+        raise KnowbotError("enrollment needs voice", field="enroll")
+    if enroll and voice_model is not None:
+        raise KnowbotError("enroll makes its own acoustic model: do not give voice_model too", field="enroll")
     t0 = time.perf_counter()
     if isinstance(world, str) and world in WORLDS and not Path(world).exists():
         world = world_path(world)
-    tour = Tour(world, seed=seed, voice=voice, voice_dir=Path(out) / "voice" if (voice and out) else None)
+    tour = Tour(world, seed=seed, voice=voice, voice_dir=Path(out) / "voice" if (voice and out) else None,
+                voice_model=voice_model)
+    tmp = None
+    if enroll:
+        try:
+            if not out:
+                tmp = tempfile.TemporaryDirectory(prefix="knowbot-voice-model-")
+            tour.enroll(Path(out or tmp.name) / "voice_model", enroll_prompts)
+        except BaseException:
+            tour.kb.close()
+            raise
+        if progress:
+            progress("enrollment")
     sim, kb = tour.sim, tour.kb
     plan = _choose(tour)
     tour.say("hello robot", "small talk: not a command")
@@ -229,6 +288,8 @@ def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = N
         kb.save(out / "knowledge")
         res.outputs["knowledge"] = str(out / "knowledge")
     tour.kb.close()
+    if tmp is not None:
+        tmp.cleanup()
     return res
 
 

@@ -86,3 +86,66 @@ def test_silence_leaves_the_robot_doing_what_it_did(voiced):
     assert h.rejected and h.replies == [] and agent.contexts() == ["CCategorize"]
     voiced.seen["now"] = Seen(15.0, 5.0)
     assert agent.hear("this is the plant")[-1] == "I have memorized a plant."
+
+
+# ---- enrollment: the robot adapts its recogniser to the user's voice ---------------------------------
+def _adaptation_missing() -> list[str]:
+    from knowbot.language.adapt import tools_missing
+
+    return tools_missing()
+
+
+# measured with the 25 first prompts (espeak-ng en-us), on the office's command grammar: the plain model
+# hears "go from a kitchen" (0.93), "open a desk" (0.94), "open a printer" (0.88), "open under you" (0.93);
+# the adapted one all four word for word, 0.67-0.72 (the channel of the fixture rejects below 0.3)
+GO_TO = ["go to the kitchen", "go to the desk", "go to the printer", "go to the bin"]
+
+
+@pytest.mark.skipif(bool(_adaptation_missing()), reason="speaker adaptation needs SphinxTrain's tools (make deps)")
+def test_enrollment_adapts_the_recogniser_and_keeps_its_grammars(voiced, tmp_path):
+    from knowbot.behaviours.voice import ENROLL_DONE, ENROLL_REQUEST, VoiceChannel
+    from knowbot.experiments.speech import _utterance_audio
+    from knowbot.language.adapt import enrollment_prompts, load_adapted
+
+    g0 = voiced._activate()
+    audio = {c: _utterance_audio(c, "en-us") for c in GO_TO}
+
+    def heard() -> list[str]:
+        return [voiced.recognizer.recognize(audio[c], grammar=g0).text for c in GO_TO]
+
+    plain = heard()
+    assert voiced.recognizer.model is None
+    e = voiced.enroll(tmp_path / "model", enrollment_prompts()[:25], progress=False)
+    assert voiced.recognizer.model == str(tmp_path / "model") == e.model.path
+    assert load_adapted(tmp_path / "model").aligned == 25 == e.prompts
+    assert e.robot == [ENROLL_REQUEST, ENROLL_DONE]
+    assert (tmp_path / "enroll_request_1.wav").is_file() and (tmp_path / "enroll_done_1.wav").is_file()
+    # the grammars it had are still there, and still cached by their names
+    assert g0 in voiced.recognizer.grammars and voiced.recognizer.active == g0 and voiced._activate() == g0
+    adapted = heard()
+    assert adapted == GO_TO, (plain, adapted)
+    assert sum(a == b for a, b in zip(plain, GO_TO)) < len(GO_TO), plain
+    # a channel can start with an adaptation made before
+    assert VoiceChannel(voiced.agent, model=tmp_path / "model").recognizer.model == str(tmp_path / "model")
+
+
+def test_voice_options_need_voice(run_cli, tmp_path):
+    for command in ("demo", "chat"):
+        rc, out, err = run_cli(command, "--enroll", "--out" if command == "demo" else "--kb", tmp_path / command)
+        assert rc == 2 and "--enroll" in err and "needs --voice" in err, err
+        rc, out, err = run_cli(command, "--voice-model", tmp_path, "--kb" if command == "chat" else "--out",
+                               tmp_path / command)
+        assert rc == 2 and "--voice-model" in err and "needs --voice" in err, err
+        rc, out, err = run_cli(command, "--voice", "--enroll", "--voice-model", tmp_path)
+        assert rc == 2 and "not allowed with" in err, err
+    assert not (tmp_path / "demo").exists() and not (tmp_path / "chat").exists()
+
+
+def test_a_bad_voice_model_is_an_error(run_cli, tmp_path):
+    (tmp_path / "empty").mkdir()
+    for command in ("demo", "chat"):
+        rc, out, err = run_cli(command, "--voice", "--voice-model", tmp_path / "nope")
+        assert rc == 2 and err.strip() == f"knowbot: error: {tmp_path / 'nope'}: no such acoustic model or " \
+                                           "adaptation directory", err
+        rc, out, err = run_cli(command, "--voice", "--voice-model", tmp_path / "empty")
+        assert rc == 2 and "not an acoustic model" in err and str(tmp_path / "empty") in err, err

@@ -1,0 +1,388 @@
+"""Speaker adaptation (knowbot.language.adapt, ``knowbot adapt``): SphinxTrain's file formats, a MAP and an
+MLLR adaptation on synthetic speakers (espeak-ng), recognition with the adapted model, bad input, the CLI.
+
+The adaptations run SphinxTrain's real tools (``sphinx_fe``, ``bw``, ``map_adapt``, ``mllr_solve``) on few
+prompts (20 to 40; ``knowbot adapt`` reads 150) to keep the file quick."""
+from __future__ import annotations
+
+import json
+import re
+import struct
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from knowbot.cli import main
+from knowbot.errors import KnowbotError
+from knowbot.experiments.speech import _utterance_audio
+from knowbot.language.adapt import (MANIFEST, AdaptedModel, adapt, default_model, enrollment_prompts, load_adapted,
+                                    model_settings, read_sendump, tools_missing, write_s3)
+from knowbot.language.speech import Recognizer, espeak_available, write_wav
+
+needs_espeak = pytest.mark.skipif(not espeak_available(),
+                                  reason="espeak-ng is not installed (apt-get install espeak-ng): these tests "
+                                         "synthesise the speakers they adapt to")
+needs_tools = pytest.mark.skipif(bool(tools_missing()),
+                                 reason=f"speaker adaptation needs Debian's {', '.join(tools_missing())} "
+                                        "(make deps installs them)")
+
+PROMPTS = enrollment_prompts()
+
+# The sample grammar of the rejection experiment (knowbot/experiments/data/speech_rejection.yaml), fixed here.
+GRAMMAR = """#JSGF V1.0;
+grammar commands;
+public <command> = [<polite>] (<motion> | <bringing> | <locating> | <control> | <answer> | <category>) [please];
+<polite> = please | robot | could you [please] | can you [please];
+<place> = the (kitchen | bathroom | corridor | office | lab | printer room | dining room);
+<object> = the (cup | book | bottle | socket | fire extinguisher | emergency door | door | window | table | chair);
+<thing> = <place> | <object>;
+<motion> = (go | move | walk) to <thing> | (go | get) (near | close) to <object>;
+<bringing> = (bring | take) <object> to (<place> | me);
+<locating> = (find | look for | search for) <object>;
+<control> = stop | come back home | turn (left | right | around) | follow me | memorize this | forget <object>;
+<answer> = yes | no | (that is | it is) (right | wrong);
+<category> = this is <object> | here is <place>;
+"""
+# Held-out commands (test and dev sentences of that experiment, none an enrollment prompt): the first six are
+# all the in-grammar sentences of its first 60 that the unadapted model gets wrong in en-gb (54 of 60 right;
+# adapted on 20 or 40 prompts, MAP: 60 of 60), the last six some it gets right.
+HELD_OUT = ["can you go to the corridor", "robot take the fire extinguisher to the corridor", "search for the socket",
+            "can you find the door", "walk to the corridor", "search for the window please",
+            "go to the lab", "bring the book to the office", "turn right", "follow me please", "find the bottle",
+            "take the bottle to the lab"]
+
+
+@pytest.fixture(scope="module")
+def speak():
+    if not espeak_available():
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    cache: dict = {}
+
+    def _speak(text: str, voice: str = "en-gb") -> np.ndarray:
+        if (text, voice) not in cache:
+            cache[text, voice] = _utterance_audio(text, voice)  # 0.25 s of silence either side, as the experiments
+        return cache[text, voice]
+    return _speak
+
+
+@pytest.fixture(scope="module")
+def gb_model(tmp_path_factory, speak) -> tuple[Path, AdaptedModel]:
+    """MAP adaptation on the first 40 enrollment prompts read by espeak-ng's en-gb voice."""
+    if tools_missing():
+        pytest.skip(f"speaker adaptation needs Debian's {', '.join(tools_missing())} (make deps installs them)")
+    out = tmp_path_factory.mktemp("adapt") / "en-gb"
+    m = adapt([(speak(t), t) for t in PROMPTS[:40]], out, voice="en-gb", progress=False)
+    return out, m
+
+
+# -- Sphinx-III files -----------------------------------------------------------------------------------
+
+def _checksum(words: np.ndarray) -> int:
+    """SphinxTrain's checksum (sphinxbase bio.c): rotate left by 20 bits, add the next 32-bit word."""
+    chk = 0
+    for v in words.tolist():
+        chk = (((chk << 20) | (chk >> 12)) + v) & 0xFFFFFFFF
+    return chk
+
+
+def _read_s3(path: Path) -> dict:
+    """A Sphinx-III float file parsed independently of knowbot: the header up to 'endhdr\\n', the byte-order
+    mark, the dimensions and element count, the floats, the checksum word."""
+    data = path.read_bytes()
+    end = data.index(b"endhdr\n") + len(b"endhdr\n")
+    lines = data[:end].decode("ascii").split("\n")
+    assert lines[0] == "s3"
+    attrs = dict(ln.split(None, 1) for ln in lines[1:] if ln.strip() and ln.strip() != "endhdr")
+    (magic,) = struct.unpack_from("<I", data, end)
+    assert magic == 0x11223344  # little-endian, as written on this machine
+    d1, d2, d3, n = struct.unpack_from("<4I", data, end + 4)  # mixture weights: 3 dimensions, then the count
+    body = end + 4 + 16
+    assert n == d1 * d2 * d3 and len(data) == body + 4 * n + 4, "size does not match the dimensions"
+    floats = np.frombuffer(data, "<f4", n, body).reshape(d1, d2, d3)
+    (stored,) = struct.unpack_from("<I", data, len(data) - 4)
+    words = np.frombuffer(data, "<u4", 4 + n, end + 4)  # the checksum covers the dimensions, count and data
+    return {"attrs": attrs, "header_bytes": end, "floats": floats, "checksum": stored,
+            "computed": _checksum(words), "after_header": data[end:]}
+
+
+def test_sendump_to_s3_round_trip(tmp_path):
+    w = read_sendump(default_model() / "sendump")
+    assert w.shape == (5126, 3, 128)  # senones x feature streams (svspec 0-12/13-25/26-38) x codewords
+    assert np.all(w > 0) and np.allclose(w.sum(axis=2), 1.0)
+    write_s3(tmp_path / "mixture_weights", w)
+    s3 = _read_s3(tmp_path / "mixture_weights")
+    assert s3["attrs"] == {"version": "1.0", "chksum0": "yes"}
+    assert s3["header_bytes"] % 4 == 0  # the data starts aligned
+    assert s3["floats"].shape == w.shape
+    np.testing.assert_array_equal(s3["floats"], w.astype(np.float32))
+    assert s3["checksum"] == s3["computed"]
+
+
+@needs_tools
+def test_s3_files_are_sphinxtrains(gb_model, tmp_path):
+    # map_adapt wrote the adapted mixture weights: the checksum above is SphinxTrain's, and write_s3 writes the
+    # same bytes as SphinxTrain after the header (whose padding differs: SphinxTrain aligns to 8 bytes)
+    out, _ = gb_model
+    theirs = _read_s3(out / "mixture_weights")
+    assert theirs["attrs"] == {"version": "1.0", "chksum0": "yes"}
+    assert theirs["checksum"] == theirs["computed"]
+    write_s3(tmp_path / "mine", theirs["floats"])
+    assert _read_s3(tmp_path / "mine")["after_header"] == theirs["after_header"]
+
+
+# -- adaptation -----------------------------------------------------------------------------------------
+
+@needs_tools
+def test_map_adaptation_writes_a_model(gb_model):
+    out, m = gb_model
+    files = {p.name for p in out.iterdir()}
+    assert {"means", "variances", "mixture_weights", "transition_matrices", "mdef", "feat.params", "noisedict",
+            MANIFEST} <= files
+    assert not any(p.name.startswith("knowbot-adapt-") for p in out.parent.iterdir())  # no work directory left
+    # every recording aligned: bw read the mixture weights write_s3 made from the sendump
+    assert (m.method, m.utterances, m.aligned, m.ignored) == ("map", 40, 40, ())
+    assert 90 < m.seconds < 160
+    assert m.base == "default"  # pocketsphinx's model, wherever the venv is
+    assert load_adapted(out) == m
+    assert json.loads((out / MANIFEST).read_text()) == m.to_dict()
+    assert model_settings(out) == {"hmm": str(out)}
+    base_means, means = (default_model() / "means").read_bytes(), (out / "means").read_bytes()
+    assert len(base_means) == len(means) and base_means != means  # the means moved towards the speaker
+
+
+def _exact(model: Path | None, speak) -> list[str]:
+    """The held-out commands (en-gb) recognised exactly, with ``model`` or pocketsphinx's own."""
+    rec = Recognizer({"commands": GRAMMAR}, model=model)
+    return [s for s in HELD_OUT if rec.recognize(speak(s)).text == s]
+
+
+@pytest.fixture(scope="module")
+def base_exact(speak) -> list[str]:
+    assert not set(HELD_OUT) & set(PROMPTS)
+    return _exact(None, speak)
+
+
+@needs_tools
+def test_adapted_model_recognises_held_out_commands_better(gb_model, base_exact, speak):
+    # measured: unadapted 6 of 12 exact, adapted (MAP, 40 prompts, en-gb) 12 of 12
+    adapted = _exact(gb_model[0], speak)
+    assert len(adapted) >= 10, adapted
+    assert len(adapted) >= len(base_exact) + 3, (base_exact, adapted)
+
+
+@needs_tools
+def test_mllr_adaptation(tmp_path, speak, base_exact):
+    out = tmp_path / "mllr"
+    first = adapt([(speak(t), t) for t in PROMPTS[:2]], out, progress=False)  # a MAP adaptation, replaced below
+    assert first.method == "map" and (out / "means").is_file()
+    m = adapt([(speak(t), t) for t in PROMPTS[40:60]], out, method="mllr", voice="en-gb", overwrite=True,
+              progress=False)
+    assert (m.method, m.utterances, m.aligned) == ("mllr", 20, 20)
+    assert {p.name for p in out.iterdir()} == {"mllr_matrix", MANIFEST}  # the whole directory was replaced
+    toks = (out / "mllr_matrix").read_text().split()
+    assert toks[:3] == ["1", "3", "13"]  # one class, three streams of 13 coefficients
+    settings = model_settings(out)
+    assert Path(settings["hmm"]) == default_model().resolve() and settings["mllr"] == str(out / "mllr_matrix")
+    assert Recognizer(model=out)._decoder.config["mllr"] == str(out / "mllr_matrix")
+    # measured: 10 of the 12 held-out commands exact (MLLR, 20 prompts, en-gb), unadapted 6
+    adapted = _exact(out, speak)
+    assert len(adapted) >= len(base_exact) + 2, (base_exact, adapted)
+
+
+# -- bad input ------------------------------------------------------------------------------------------
+
+@needs_tools
+@pytest.mark.parametrize("second, message", [
+    ((None, "call 911 now"), "recording 1: '911' is not a word"),
+    ((None, "... !?"), "recording 1: empty text"),
+    ((np.zeros(32000, np.int16), None), "recording 1 ('the blue mug on the shelf belongs to my brother') "
+                                        "holds no speech"),
+    ((np.zeros(0, np.int16), None), "recording 1 ('the blue mug on the shelf belongs to my brother') "
+                                    "holds no speech"),
+    ((b"RIFF but not really a wav", None), "recording 1: <bytes>: not a WAV file"),
+])
+def test_bad_recordings(tmp_path, speak, second, message):
+    audio, text = second
+    recs = [(speak(PROMPTS[0]), PROMPTS[0]),
+            (speak(PROMPTS[1]) if audio is None else audio, PROMPTS[1] if text is None else text)]
+    out = tmp_path / "a" / "b" / "model"
+    with pytest.raises(KnowbotError, match=re.escape(message)):
+        adapt(recs, out, progress=False)
+    assert list(tmp_path.iterdir()) == []  # not even the parent directories it made
+
+
+@needs_tools
+def test_bad_arguments(tmp_path, speak):
+    with pytest.raises(KnowbotError, match="no recordings to adapt on"):
+        adapt([], tmp_path / "m", progress=False)
+    with pytest.raises(KnowbotError, match="method must be one of map, mllr, not 'foo'"):
+        adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", method="foo", progress=False)
+    with pytest.raises(KnowbotError, match="not an acoustic model"):
+        adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", base=tmp_path, progress=False)
+    assert not (tmp_path / "m").exists()
+    # a directory that is not an adaptation is never replaced
+    other = tmp_path / "notes"
+    other.mkdir()
+    (other / "todo.txt").write_text("keep me")
+    for overwrite, message in ((False, "already exists"), (True, "is not an adaptation")):
+        with pytest.raises(KnowbotError, match=message):
+            adapt([(speak(PROMPTS[0]), PROMPTS[0])], other, overwrite=overwrite, progress=False)
+        assert [p.name for p in other.iterdir()] == ["todo.txt"] and (other / "todo.txt").read_text() == "keep me"
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(KnowbotError, match="already exists"):
+        adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "file", overwrite=True, progress=False)
+
+
+@needs_tools
+def test_texts_that_were_not_said(tmp_path, speak):
+    # bw cannot align a text far longer than its audio; when no recording aligns, adapt fails and leaves nothing
+    # (a wrong text that fits the audio's length is aligned by bw all the same: the texts must be right)
+    recs = [(speak("yes"), " ".join(PROMPTS[10:13])), (speak("stop"), " ".join(PROMPTS[20:23]))]
+    out = tmp_path / "deep" / "model"
+    with pytest.raises(KnowbotError, match="no recording could be aligned with its text"):
+        adapt(recs, out, progress=False)
+    assert list(tmp_path.iterdir()) == []
+    # one of them said: that one is used, the other reported
+    m = adapt([recs[0], (speak(PROMPTS[0]), PROMPTS[0])], out, progress=False)
+    assert (m.utterances, m.aligned, m.ignored) == (2, 1, ("u000",))
+
+
+@needs_tools
+def test_a_short_text_for_long_audio_is_left_out(tmp_path, speak):
+    # bw aligns "yes" with a whole sentence's audio by stretching its states (about 16 frames a state, a
+    # text that was said about 2): adapt takes such recordings out and aligns the others again
+    recs = [(speak(PROMPTS[k]), PROMPTS[k]) for k in range(3)] + [(speak(PROMPTS[3]), "yes")]
+    m = adapt(recs, tmp_path / "m", progress=False)
+    assert (m.utterances, m.aligned, m.ignored) == (4, 3, ("u003",))
+
+
+def test_model_settings_bad_directories(tmp_path):
+    (tmp_path / "file").write_text("x")
+    with pytest.raises(KnowbotError, match="no such acoustic model or adaptation directory"):
+        model_settings(tmp_path / "file")
+    with pytest.raises(KnowbotError, match="no such acoustic model or adaptation directory"):
+        model_settings(tmp_path / "missing")
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    with pytest.raises(KnowbotError, match="not an acoustic model: no means, variances, transition_matrices, mdef"):
+        model_settings(empty)
+    with pytest.raises(KnowbotError, match="not an acoustic model"):
+        Recognizer({"commands": GRAMMAR}, model=empty)
+    damaged = tmp_path / "damaged"
+    damaged.mkdir()
+    for text in ("{not json", '{"method": "map"}', "[1, 2]"):
+        (damaged / MANIFEST).write_text(text)
+        with pytest.raises(KnowbotError, match=f"damaged {MANIFEST}"):
+            model_settings(damaged)
+    (damaged / MANIFEST).write_text(json.dumps({"method": "mllr", "base": str(default_model()), "utterances": 3,
+                                                "aligned": 3, "seconds": 9.0}))
+    with pytest.raises(KnowbotError, match="an MLLR adaptation without its mllr_matrix"):
+        model_settings(damaged)
+    with pytest.raises(KnowbotError, match=f"not an adaptation \\(no {MANIFEST}\\)"):
+        load_adapted(empty)
+    # pocketsphinx's own model directory is a model too
+    assert model_settings(default_model()) == {"hmm": str(default_model())}
+
+
+# -- the CLI --------------------------------------------------------------------------------------------
+
+def test_cli_prompts_list(tmp_path, capsys):
+    assert main(["adapt", "--prompts-list"]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert lines[:len(PROMPTS)] == [f"{i:03d}  {t}" for i, t in enumerate(PROMPTS, 1)]
+    assert len(lines) == len(PROMPTS) + 1
+    assert "NNN.wav" in lines[-1] and "NNN.txt" in lines[-1] and "--write-texts" in lines[-1]
+    assert "knowbot adapt -o DIR --recordings" in lines[-1]
+    # custom prompts, the texts written for the recordings
+    (tmp_path / "p.txt").write_text("# mine\nturn the light on\n\nwhere is my phone\n")
+    rdir = tmp_path / "rec"
+    assert main(["adapt", "--prompts-list", "--prompts", str(tmp_path / "p.txt"), "--write-texts", str(rdir)]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("001  turn the light on\n002  where is my phone\n") and f"{rdir}/NNN.wav" in out
+    assert sorted(p.name for p in rdir.iterdir()) == ["001.txt", "002.txt"]
+    assert (rdir / "002.txt").read_text() == "where is my phone\n"
+    (rdir / "001.txt").write_text("something else\n")  # another speaker's texts are not overwritten
+    assert main(["adapt", "--prompts-list", "--prompts", str(tmp_path / "p.txt"), "--write-texts", str(rdir)]) == 2
+    assert "001.txt already says something else" in capsys.readouterr().err
+    assert (rdir / "001.txt").read_text() == "something else\n"
+    assert main(["adapt", "--prompts-list", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["prompts"][0] == {"name": "001", "text": PROMPTS[0]} and len(doc["prompts"]) == len(PROMPTS)
+
+
+def test_cli_bad_input(tmp_path, capsys):
+    rdir = tmp_path / "rec"
+    rdir.mkdir()
+    out = tmp_path / "model"
+    assert main(["adapt", "-o", str(out), "--recordings", str(rdir)]) == 2
+    assert "no recordings" in capsys.readouterr().err
+    write_wav(rdir / "a.wav", np.zeros(1600, np.int16))
+    (rdir / "a.txt").write_text("hello\n")
+    write_wav(rdir / "b.wav", np.zeros(1600, np.int16))
+    assert main(["adapt", "-o", str(out), "--recordings", str(rdir)]) == 2
+    assert "b.wav has no b.txt" in capsys.readouterr().err
+    (rdir / "b.txt").write_text("hello\n")
+    (rdir / "c.txt").write_text("hello\n")
+    assert main(["adapt", "-o", str(out), "--recordings", str(rdir)]) == 2
+    assert "c.txt has no recording c.wav" in capsys.readouterr().err
+    assert main(["adapt", "-o", str(out), "--recordings", str(tmp_path / "none")]) == 2
+    assert "no such recordings directory" in capsys.readouterr().err
+    assert main(["adapt", "-o", str(out)]) == 2
+    assert "adapt to whom?" in capsys.readouterr().err
+    assert main(["adapt", "--voice", "en-us"]) == 2
+    assert "-o DIR" in capsys.readouterr().err
+    assert main(["adapt", "-o", str(out), "--recordings", str(rdir), "--noise-db", "10"]) == 2
+    assert "--noise-db is for --voice" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as e:
+        main(["adapt", "-o", str(out), "--voice", "en-us", "--method", "foo"])
+    assert e.value.code == 2
+    with pytest.raises(SystemExit) as e:
+        main(["adapt", "-o", str(out), "--voice", "en-us", "--recordings", str(rdir)])
+    assert e.value.code == 2
+    capsys.readouterr()
+    assert not out.exists()
+
+
+@needs_tools
+def test_cli_recordings(tmp_path, capsys, speak):
+    rdir = tmp_path / "rec"
+    rdir.mkdir()
+    for i, t in enumerate(PROMPTS[60:64], 1):
+        write_wav(rdir / f"{i:03d}.wav", speak(t, "en-us"))
+        (rdir / f"{i:03d}.txt").write_text(t + "\n")
+    write_wav(rdir / "005.wav", speak("yes", "en-us"))
+    (rdir / "005.txt").write_text(" ".join(PROMPTS[10:13]) + "\n")  # far too long to be what was said
+    out = tmp_path / "model"
+    (rdir / "003.txt").write_text("at 4 o'clock\n")
+    assert main(["adapt", "-o", str(out), "--recordings", str(rdir)]) == 2
+    assert "003.wav: '4' is not a word" in capsys.readouterr().err  # named by its file, not its index
+    (rdir / "003.txt").write_text(PROMPTS[62] + "\n")
+    assert main(["adapt", "-o", str(out), "--recordings", str(rdir)]) == 0
+    line = capsys.readouterr().out
+    assert line.count("\n") == 1
+    assert "on 4 of 5 utterances aligned" in line and "not aligned: 005.wav" in line
+    assert f"knowbot listen X.wav --model {out}" in line
+    assert load_adapted(out).ignored == ("u004",)
+
+
+@needs_tools
+def test_cli_adapt_and_listen(tmp_path, capsys, speak):
+    prompts = tmp_path / "prompts.txt"
+    prompts.write_text("\n".join(PROMPTS[80:95]) + "\n")
+    out = tmp_path / "en-us"
+    assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts), "--noise-db", "10",
+                 "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc == load_adapted(out).to_dict()
+    assert (doc["method"], doc["utterances"], doc["aligned"]) == ("map", 30, 30)  # 15 clean, 15 at 10 dB
+    assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts)]) == 2
+    assert "already exists" in capsys.readouterr().err
+    grammar, wav = tmp_path / "nav.jsgf", tmp_path / "cmd.wav"
+    grammar.write_text(GRAMMAR)
+    write_wav(wav, speak("bring the book to the office", "en-us"))
+    assert main(["listen", str(wav), "--model", str(out), "--jsgf", str(grammar), "--threshold", "0", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert (doc["text"], doc["rejected"]) == ("bring the book to the office", False)
+    assert main(["listen", str(wav), "--model", str(tmp_path / "none"), "--jsgf", str(grammar)]) == 2
+    assert "no such acoustic model or adaptation directory" in capsys.readouterr().err
