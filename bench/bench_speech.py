@@ -4,8 +4,9 @@ for rejection) and espeak-ng synthesis speed. Writes bench/results/speech.json.
     .venv/bin/python bench/bench_speech.py [--out bench/results/speech.json] [--repeats 3]
 
 Run it on one core (``make bench`` pins it with taskset). The grammar is the sample grammar of the
-rejection experiment; when the language package's command grammar is there, a few corpus commands are
-also timed on it (``recognition_command_grammar``).
+rejection experiment; a few corpus commands are also timed on the language package's grammars
+(``recognition_corpus_grammar``: table-3.5's, the corpus's names; ``recognition_command_grammar``: the
+whole taxonomy's names), with pocketsphinx's model and with one adapted to the voice (``*_adapted``).
 """
 from __future__ import annotations
 
@@ -84,29 +85,62 @@ def main() -> int:
                       "x_faster_than_real_time": round(synth_audio / synth_wall, 1),
                       "note": "espeak-ng runs as a subprocess: wall time includes starting it"},
     }
-    big, big_source = command_grammar("commands")
-    if big_source != source:  # the language package's command grammar: a much larger network
-        t0 = time.perf_counter()
-        rec2 = Recognizer({"commands": big})
-        setup2 = time.perf_counter() - t0
-        from knowbot.experiments.language import load_corpus
+    # the language package's grammars, with pocketsphinx's model and with one adapted to the voice
+    # (knowbot.language.adapt on the enrollment prompts, as table-3.5's adapted rows): the corpus grammar
+    # (table-3.5's: the rules with the 94 names of the corpus's world, command context) and the command
+    # grammar (the whole taxonomy's names, about 700)
+    from knowbot.experiments.language import load_corpus
+    from knowbot.language.adapt import tools_missing
 
-        cmds = [c["text"] for c in load_corpus() if c["context"] == "command" and rec2.accepts(c["text"])]
-        cmds = cmds[::max(1, len(cmds) // args.big)][:args.big]
-        c2 = s2 = 0.0
-        right = 0
-        for t in cmds:
-            x = np.concatenate([pad, synthesize(t), pad])
-            c0 = time.process_time()
-            r = rec2.recognize(x)
-            c2 += time.process_time() - c0
-            s2 += r.seconds
-            right += r.text == t
-        doc["recognition_command_grammar"] = {
-            "grammar": big_source, "grammar_bytes": len(big), "setup_seconds": round(setup2, 2),
-            "utterances": len(cmds), "audio_seconds": round(s2, 2), "cpu_seconds": round(c2, 3),
-            "real_time_factor_cpu": round(c2 / s2, 4) if s2 else None, "exactly_right": right}
-        print(f"command grammar: {c2 / s2:.3f} x real time on {len(cmds)} corpus commands, {right} exactly right")
+    big, big_source = command_grammar("commands")
+    if big_source != source:
+        import tempfile
+
+        from knowbot.experiments.speech import enrolled_model
+        from knowbot.language.grammar import active_grammars
+        from knowbot.language.jsgf import to_jsgf
+
+        sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
+        from word_penalty_dev import corpus_lexicon  # noqa: E402
+
+        corpus = load_corpus()
+        small = to_jsgf(corpus_lexicon(corpus), active_grammars([]), name="command")
+        tmp = tempfile.TemporaryDirectory(prefix="knowbot-bench-")
+        models = {"pocketsphinx": None}
+        if not tools_missing():
+            models["adapted"] = enrolled_model("en-us", Path(tmp.name) / "en-us", progress=False)
+        with tmp:
+            for key, grammar in (("corpus_grammar", small), ("command_grammar", big)):
+                for mname, model in models.items():
+                    t0 = time.perf_counter()
+                    rec2 = Recognizer({"commands": grammar}, **({"model": model} if model else {}))
+                    setup2 = time.perf_counter() - t0
+                    cmds = [c["text"] for c in corpus if c["context"] == "command" and rec2.accepts(c["text"])]
+                    cmds = cmds[::max(1, len(cmds) // args.big)][:args.big]
+                    c2 = s2 = 0.0
+                    right = 0
+                    per2 = []
+                    for t in cmds:
+                        x = np.concatenate([pad, synthesize(t), pad])
+                        for _ in range(args.repeats):
+                            c0 = time.process_time()
+                            r = rec2.recognize(x)
+                            c = time.process_time() - c0
+                            c2 += c
+                            s2 += r.seconds
+                            per2.append(c / r.seconds)
+                        right += r.text == t
+                    name = f"recognition_{key}" + ("" if model is None else "_adapted")
+                    doc[name] = {
+                        "grammar": big_source if key == "command_grammar" else
+                        "table-3.5's: the command rules with the corpus's names (tools/word_penalty_dev.py corpus_lexicon)",
+                        "grammar_bytes": len(grammar), "model": mname, "setup_seconds": round(setup2, 2),
+                        "utterances": len(cmds), "repeats": args.repeats, "audio_seconds": round(s2, 2),
+                        "cpu_seconds": round(c2, 3), "real_time_factor_cpu": round(c2 / s2, 4) if s2 else None,
+                        "real_time_factor_cpu_p95": round(float(np.percentile(per2, 95)), 4) if per2 else None,
+                        "exactly_right": right}
+                    print(f"{key} ({mname}): {c2 / s2:.3f} x real time on {len(cmds)} corpus commands, "
+                          f"{right} exactly right")
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=2) + "\n")
     print(f"recognition: {cpu:.2f} s CPU for {seconds:.1f} s of audio = {cpu / seconds:.3f} x real time "

@@ -16,7 +16,7 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled   # ADAPTED_MARGIN_OFFSET
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
-knowbot.experiments.speech.enrolled_model) and only the offset is chosen, for the shipped weights.
+knowbot.experiments.speech.enrolled_model), and the margin chosen is the adapted models' (ADAPTED_MARGIN_*).
 """
 from __future__ import annotations
 
@@ -27,7 +27,7 @@ import json
 import numpy as np
 
 from knowbot.experiments.speech import VOICES, command_grammar, load_sentences, run_cases
-from knowbot.language.speech import MARGIN_WEIGHTS, Recognizer
+from knowbot.language.speech import Recognizer
 
 KEYS = ("score", "glob", "absorbed", "words", "worst")
 # the raw per-frame score ("score") is left out (weight 0): it falls with the noise level, and a margin
@@ -72,7 +72,7 @@ def main() -> int:
     ap.add_argument("--json", help="write the dev measurements here")
     ap.add_argument("--adapted", metavar="DIR",
                     help="recognise with each voice's speaker-adapted model (enrollment prompts, clean; made in DIR) "
-                         "and choose ADAPTED_MARGIN_OFFSET for the shipped weights")
+                         "and choose ADAPTED_MARGIN_WEIGHTS and ADAPTED_MARGIN_OFFSET")
     args = ap.parse_args()
     sets, dump = {}, []
     models = {}
@@ -96,17 +96,10 @@ def main() -> int:
     if args.json:
         with open(args.json, "w") as fh:
             json.dump(dump, fh, indent=1)
-    if models:
-        w = tuple(MARGIN_WEIGHTS[k] for k in KEYS)
-        thr = min(sorted(np.dot(w, f) if f else -1e9 for f in ig)[int(args.max_false * len(ig))]
-                  for ig, _ in sets.values())
-        rejected = {g: sum(1 for f in og if not f or np.dot(w, f) < thr) for g, (_, og) in sets.items()}
-        print("MARGIN_WEIGHTS (shipped) =", dict(zip(KEYS, w)))
-        print(f"ADAPTED_MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
-    else:
-        w, thr, rejected = choose(sets, args.max_false)
-        print("MARGIN_WEIGHTS =", dict(zip(KEYS, w)))
-        print(f"MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
+    w, thr, rejected = choose(sets, args.max_false)
+    prefix = "ADAPTED_" if models else ""
+    print(f"{prefix}MARGIN_WEIGHTS =", dict(zip(KEYS, w)))
+    print(f"{prefix}MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
     for g, (ig, og) in sets.items():
         false = sum(1 for f in ig if not f or np.dot(w, f) < thr)
         print(f"{g}: dev {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions; out of grammar rejected "

@@ -10,7 +10,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Iterable, NamedTuple, Sequence
+from typing import Any, Iterable, Iterator, NamedTuple, Sequence
 
 import numpy as np
 import yaml
@@ -183,23 +183,30 @@ ENROLL_NOISE_SEED = 7_770_000
 """Seeds the noise of enrollment copies (:func:`enrolled_model`), apart from the test utterances'."""
 
 
-def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,
-                   prompts: Sequence[str] | None = None, progress: bool | str = True) -> Path:
-    """An acoustic model adapted to espeak-ng's ``voice``: the speaker reads the enrollment prompts
-    (:func:`knowbot.language.adapt.enrollment_prompts`, none of them a corpus command or a rejection
-    sentence), padded as every test utterance is; with ``noise_db`` each prompt is read once clean and
-    once with white noise at that SNR (noise seeds apart from the tests'). MAP adaptation, written to
-    ``out_dir`` (replaced). Returns the directory, for ``Recognizer(model=...)``."""
-    from knowbot.language.adapt import adapt, enrollment_prompts
+def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
+                          noise_db: float | None = None) -> Iterator[tuple[np.ndarray, str]]:
+    """A synthetic speaker reading the enrollment prompts (:func:`knowbot.language.adapt.enrollment_prompts`
+    by default, none of them a corpus command or a rejection sentence): (samples, text) pairs, each
+    prompt spoken by espeak-ng's ``voice`` and padded as every test utterance is; with ``noise_db``
+    each prompt is followed by a copy with white noise at that SNR (noise seeds apart from the tests')."""
+    from knowbot.language.adapt import enrollment_prompts
 
     texts = list(prompts) if prompts is not None else enrollment_prompts()
-    recs = []
     for i, t in enumerate(texts):
         x = _utterance_audio(t, voice)
-        recs.append((x, t))
+        yield x, t
         if noise_db is not None:
-            recs.append((add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i), t))
-    adapt(recs, out_dir, voice=voice, overwrite=True, progress=progress)
+            yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i), t
+
+
+def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,
+                   prompts: Sequence[str] | None = None, progress: bool | str = True) -> Path:
+    """An acoustic model adapted (MAP) to espeak-ng's ``voice`` on :func:`enrollment_recordings`,
+    written to ``out_dir`` (replaced). Returns the directory, for ``Recognizer(model=...)``."""
+    from knowbot.language.adapt import adapt
+
+    adapt(list(enrollment_recordings(voice, prompts, noise_db)), out_dir, voice=voice, overwrite=True,
+          progress=progress)
     return Path(out_dir)
 
 

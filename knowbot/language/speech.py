@@ -638,19 +638,20 @@ class Recognition:
 _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 
 # The rejection margin: a weighted sum of per-frame measurements over the speech (pocketsphinx's
-# log-score units, base 1.0001 after its 10-bit shift; every senone is scored in every frame,
-# ``compallsen``, so a frame's scores are relative to its best senone whatever the grammar's size).
+# log-score units, base 1.0001 after its 10-bit shift). The grammar pass scores every senone in every
+# frame (``compallsen``), so its scores are relative to each frame's best senone whatever the grammar's
+# size; the phone loop runs on its own decoder, scoring only the senones its (fixed) search reaches.
 # ``score``: the grammar path's acoustic score per frame; ``glob``: the same minus the phone loop's
 # (equal to ``score`` without the phone loop); ``absorbed``: the fraction of loud frames
 # the grammar path spends in silence or fillers; ``words``: the mean over words of the word's score
 # per frame (minus the phone loop's over the same frames); ``worst``: the lowest of those among words
 # of 80 ms or more. Chosen by tools/calibrate_rejection.py on development sentences only, on both the
 # sample grammar and the command grammar (in-grammar rejected at most 4 % on each), with the phone
-# loop and without the raw ``score`` (it falls with the noise level): on dev, 89.0 % of
-# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 40.0 % with
+# loop and without the raw ``score`` (it falls with the noise level): on dev, 91.0 % of
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 41.7 % with
 # 3.6 % (command grammar).
-MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -200.0, "words": 0.5, "worst": 0.1}
-MARGIN_OFFSET = -40.8
+MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -100.0, "words": 0.5, "worst": 0.0}
+MARGIN_OFFSET = -62.7
 """The margin at which the confidence is 0.5 (the default threshold)."""
 MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""
@@ -658,13 +659,12 @@ MARGIN_SCALE = 3.0
 # The margin for a speaker-adapted model (``Recognizer(model=...)`` on an adaptation made by
 # knowbot.language.adapt): its in-grammar paths score much closer to the phone loop, so the measurements
 # separate differently. Chosen by ``tools/calibrate_rejection.py --adapted`` on the same development
-# sentences, each voice recognised with its model adapted on the enrollment prompts (clean): 99.0 % of
-# out-of-grammar utterances rejected with 3.8 % of in-grammar ones on the sample grammar's dev, 93.3 %
-# with 0 % on the command grammar's (the base margin on the same recognitions: 98.0 % / 3.8 % and
-# 76.7 % / 0 %).
-ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -100.0, "words": 0.25,
+# sentences, each voice recognised with its model adapted on the enrollment prompts (clean): 98.0 % of
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones on the sample grammar's dev, 91.7 %
+# with 3.6 % on the command grammar's.
+ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -200.0, "words": 0.25,
                                             "worst": 0.0}
-ADAPTED_MARGIN_OFFSET = -6.3
+ADAPTED_MARGIN_OFFSET = -13.7
 
 
 NOISE_FLOOR = 30.0
@@ -865,7 +865,16 @@ class Recognizer:
         try:
             self._decoder = Decoder(**settings)
             _apply_feature_settings(self._decoder, settings)
-            self._decoder.add_allphone_file(PHONE_LOOP)
+            # the phone loop on its own decoder, scoring only the senones its search reaches: its search is
+            # the same whatever the grammar, so its scores need no compallsen to mean the same, and
+            # scoring every senone made it the costlier of the two passes (0.067 x real time of 0.157)
+            self._loop = None
+            if self.phone_loop:
+                loop_settings = dict(settings, compallsen=False)
+                self._loop = Decoder(**loop_settings)
+                _apply_feature_settings(self._loop, loop_settings)
+                self._loop.add_allphone_file(PHONE_LOOP)
+                self._loop.activate_search(PHONE_LOOP)
         except (RuntimeError, ValueError, KeyError) as e:
             raise KnowbotError(f"pocketsphinx cannot start with these settings: {e}") from None
         self._frate = int(self._decoder.config["frate"])
@@ -1095,9 +1104,9 @@ class Recognizer:
                       for w, s, e, _ in segs if not _FILLER.match(w))
         if not words:
             return reject("no speech: the grammar path is all silence")
-        phone_segs = self._decode(x, PHONE_LOOP)[2] if self.phone_loop else []
-        if self._active is not None:
+        if self._active is not None and name != self._active:
             self._decoder.activate_search(self._active)
+        phone_segs = self._decode(x, PHONE_LOOP)[2] if self.phone_loop else []
         scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs, _loud_frames(x, nfr))
         words = tuple(Word(w.text, w.start, w.end, round(s, 2)) for w, s in zip(words, word_scores))
         conf = self.confidence(scores)
@@ -1108,7 +1117,7 @@ class Recognizer:
                            scores)
 
     def _decode(self, x: np.ndarray, search: str) -> tuple[tuple[str, float] | None, int, list]:
-        d = self._decoder
+        d = self._loop if search == PHONE_LOOP else self._decoder
         d.activate_search(search)
         # a fresh front end for every utterance: its noise estimate carried over from the previous one, so
         # the same audio scored differently as the first utterance and later (margin -67.4, then -65.8)

@@ -186,9 +186,6 @@ def _say(args: argparse.Namespace) -> int:
 # ---------------------------------------------------------------------------------------------------
 # knowbot adapt
 
-ENROLL_NOISE_SEED = 7_770_000
-"""Seeds the white noise of the noisy enrollment copies (``--noise-db``), apart from test utterances'."""
-
 
 def _adapt(args: argparse.Namespace) -> int:
     from knowbot.language.adapt import enrollment_prompts
@@ -319,14 +316,11 @@ def _synthetic(prompts: list[str], voice: str, noise_db: float | None) -> tuple[
             names.append(f"prompt {i + 1} ({voice}, {noise_db:g} dB)")
 
     def recordings() -> Iterator[tuple[Any, str]]:
-        from knowbot.experiments.speech import _utterance_audio, add_noise
+        from knowbot.experiments.speech import enrollment_recordings
         from knowbot.progress import Progress
 
-        prog = Progress(f"synthesise {voice}", total=len(prompts))
-        for i, text in enumerate(prompts):
-            x = _utterance_audio(text, voice)
+        prog = Progress(f"synthesise {voice}", total=len(names))
+        for x, text in enrollment_recordings(voice, prompts, noise_db):
             yield x, text
-            if noise_db is not None:
-                yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i), text
             prog.step(text)
     return recordings(), names
