@@ -209,11 +209,9 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
 
             missing = tools_missing()
             tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
-            if not adapted:
-                pass
-            elif missing:
+            if adapted and missing:
                 notes.append("speaker-adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
-            else:
+            elif adapted:
                 from knowbot.experiments.speech import enrolled_model
 
                 where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
