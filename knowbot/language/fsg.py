@@ -75,10 +75,19 @@ class WordGraph:
             s = nxt
         return s in self.finals
 
-    def transitions(self, weighting: str = "uniform") -> tuple[int, int, list[tuple]]:
+    def transitions(self, weighting: str = "uniform", *, shared: bool = True) -> tuple[int, int, list[tuple]]:
         """``(start, final, transitions)`` for ``pocketsphinx.Decoder.create_fsg``: word transitions
-        ``(from, to, probability, word)`` and null transitions ``(from, to, 1.0)`` from each final state
-        to one added end state (pocketsphinx's grammars have a single final state).
+        ``(from, to, probability, word)`` and null transitions ``(from, to, probability)``, among them
+        one from each final state to an added end state (pocketsphinx's grammars have a single final
+        state).
+
+        Args:
+            weighting: see ``WEIGHTINGS``.
+            shared: where all of a state's arcs are also arcs of another state (the same word to the
+                same state: the nouns after "the" and after "the red"), the other state reaches them
+                through a null transition instead of a copy (:meth:`shared_arcs`). The language and every
+                sentence's probability stay the same; on the command grammar the word transitions fall
+                from 108,000 to 44,000 and pocketsphinx's search tree with them.
 
         Raises:
             KnowbotError: an unknown ``weighting`` (see ``WEIGHTINGS``).
@@ -86,17 +95,78 @@ class WordGraph:
         if weighting not in WEIGHTINGS:
             raise KnowbotError(f"weighting must be one of {', '.join(WEIGHTINGS)}, not {weighting!r}",
                                field="weighting")
-        out_degree = [0] * self.n_states
+        ways = [0] * self.n_states  # a state's ways on: its words, and stopping when it is final
         for s, _, _ in self.arcs:
-            out_degree[s] += 1
+            ways[s] += 1
+        for s in self.finals:
+            ways[s] += 1
         end = self.n_states
 
         def p(s: int) -> float:
-            return 1.0 if weighting == "flat" else 1.0 / (out_degree[s] + (s in self.finals))
+            return 1.0 if weighting == "flat" else 1.0 / ways[s]
 
-        trans: list[tuple] = [(s, d, p(s), w) for s, d, w in self.arcs]
-        trans += [(s, end, p(s)) for s in sorted(self.finals)]
+        if shared:
+            kept, nulls = self.shared_arcs()
+        else:
+            kept, nulls = {}, {}
+            for s, d, w in self.arcs:
+                kept.setdefault(s, set()).add((w, d))
+        # a null transition p -> q stands for q's ways, each with p's probability: q's take theirs on
+        eps: dict[int, dict[int, float]] = {s: {q: (1.0 if weighting == "flat" else min(1.0, ways[q] / ways[s]))
+                                                for q in qs} for s, qs in nulls.items()}
+        for s in self.finals:
+            eps.setdefault(s, {})[end] = p(s)
+        # pocketsphinx follows one null transition per frame: give each state a direct one to every state
+        # its chain of null transitions reaches (the chains are short: each step has fewer arcs)
+        closed: dict[int, dict[int, float]] = {}
+
+        def closure(s: int) -> dict[int, float]:
+            if s not in closed:
+                out: dict[int, float] = {}
+                for q, pq in eps.get(s, {}).items():
+                    out[q] = max(out.get(q, 0.0), pq)
+                    for r, pr in closure(q).items():
+                        out[r] = max(out.get(r, 0.0), pq * pr)
+                closed[s] = out
+            return closed[s]
+
+        trans: list[tuple] = [(s, d, p(s), w) for s in range(self.n_states) for w, d in sorted(kept.get(s, ()))]
+        trans += [(s, q, pq) for s in sorted(eps) for q, pq in sorted(closure(s).items())]
         return self.start, end, trans
+
+    def shared_arcs(self) -> tuple[dict[int, set[tuple[str, int]]], dict[int, list[int]]]:
+        """Factors out arcs that states share: ``(kept, nulls)``, where ``kept[s]`` are the arcs
+        ``(word, to)`` state ``s`` keeps and ``nulls[s]`` the states whose arcs it reaches through a null
+        transition instead. State ``q`` can stand in for arcs of ``p`` when every arc of ``q`` is an arc of
+        ``p`` and ``p`` is final if ``q`` is: then ``p``'s language is unchanged. States are taken
+        largest first, each choosing the largest such ``q`` among its arcs left, again until none fits;
+        ``q`` has fewer arcs than ``p`` (or as many, with ``p`` final and ``q`` not), so no chain of null
+        transitions returns to where it started."""
+        out: dict[int, set[tuple[str, int]]] = {}
+        for s, d, w in self.arcs:
+            out.setdefault(s, set()).add((w, d))
+        holders: dict[tuple[str, int], list[int]] = {}
+        for s, arcs in out.items():
+            for a in arcs:
+                holders.setdefault(a, []).append(s)
+        kept = {s: set(arcs) for s, arcs in out.items()}
+        nulls: dict[int, list[int]] = {}
+        rank = {s: (len(a), s in self.finals) for s, a in out.items()}
+        for s in sorted(out, key=lambda s: (-len(out[s]), s)):
+            while len(kept[s]) >= 2:
+                count: dict[int, int] = {}
+                for a in kept[s]:
+                    for q in holders[a]:
+                        if q != s:
+                            count[q] = count.get(q, 0) + 1
+                fits = [q for q, c in count.items() if c == len(out[q]) >= 2 and rank[q] < rank[s]
+                        and (q not in self.finals or s in self.finals)]
+                if not fits:
+                    break
+                q = max(fits, key=lambda q: (len(out[q]), -q))
+                kept[s] -= out[q]
+                nulls.setdefault(s, []).append(q)
+        return kept, nulls
 
 
 # ---------------------------------------------------------------------------------------------------

@@ -686,16 +686,35 @@ see ``PHONE_PENALTY``)."""
 
 
 PHONE_PENALTY = 0.5
-"""pocketsphinx's phone insertion probability (its default is 1.0). With ``GAUSSIANS`` 8, chosen on the
+"""pocketsphinx's phone insertion probability (its default is 1.0). With 8 Gaussians, chosen on the
 same development commands as ``WORD_PENALTY`` (the grammar of tools/word_penalty_dev.py; table-3.5's
 commands are not among them), with the minimal network and ``compallsen`` but before the front end was
 reset for every utterance: WER en-us / en-gb 0.131 / 0.414 with pip 1.0 and topn 4, 0.135 / 0.344 with
 pip 0.5, 0.131 / 0.316 with pip 0.5 and topn 8 (pip 0.25: 0.160 / 0.344, 0.7: 0.127 / 0.357). With
 everything as shipped, ``tools/word_penalty_dev.py``: 0.139 / 0.344."""
 
-GAUSSIANS = 8
-"""Gaussians scored per codebook in each frame (pocketsphinx's ``topn``, default 4): see
-``PHONE_PENALTY``; 16 gave 0.139 / 0.311 at twice the cost."""
+GAUSSIANS = 4
+"""Gaussians scored per codebook in each frame (pocketsphinx's ``topn``, its default 4). 8 was a little
+more accurate with pocketsphinx's model and no more accurate with an adapted one, at a cost in proportion:
+the grammar pass scores every senone (``compallsen``). ``tools/search_settings_dev.py`` with
+``MAX_HMMS`` 1500, dev WER on table-3.5's grammars / on the command grammar, en-us and en-gb:
+pocketsphinx's model 0.143 / 0.201 and 0.340 / 0.450 with 4 Gaussians, 0.131 / 0.196 and 0.324 / 0.445
+with 8; adapted 0.041 / 0.048 and 0.082 / 0.072 with 4, 0.037 / 0.048 and 0.082 / 0.072 with 8; the
+whole recognition took 0.095 - 0.098 x real time on the command grammar with 4 (model) and
+0.111 - 0.119 with 8 in that run."""
+
+MAX_HMMS = 1500
+"""Most HMMs the grammar search keeps active per frame (pocketsphinx's ``maxhmmpf``). The command
+grammar's search filled 3000 in every frame; with 1500 the words it got right were the same on the
+development commands (``tools/search_settings_dev.py``: 23 and 22 of 42 exactly right with pocketsphinx's
+model and 8 Gaussians, en-us; 38 of 42 adapted with either), at 0.089 instead of 0.094 x real time on
+table-3.5's grammars and 0.111 instead of 0.126 on the command grammar."""
+
+
+LOOP_DOWNSAMPLING = 2
+"""The phone loop scores Gaussians on every other frame and reuses them in between (pocketsphinx's ``ds``):
+its scores are only the reference the rejection margin compares the grammar path with, and this halves
+its cost (0.024 -> 0.014 x real time on dev commands)."""
 
 
 def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
@@ -787,7 +806,9 @@ class Recognizer:
         arc_weighting: the minimal network's arc probabilities (``knowbot.language.fsg.WEIGHTINGS``).
         phone_penalty: pocketsphinx's phone insertion probability ``pip`` (``PHONE_PENALTY``).
         gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``).
-        max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (3000).
+        max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (``MAX_HMMS``).
+        loop_downsampling: the phone loop scores Gaussians every this many frames, pocketsphinx's ``ds``
+            (``LOOP_DOWNSAMPLING``); the grammar pass scores every frame.
         phone_loop: also decode each utterance with an unconstrained phone loop and measure the
             grammar's words against it (default). Without it the scores are relative to each frame's
             best senone only: one pass instead of two and as good on clean development sentences, but
@@ -807,7 +828,8 @@ class Recognizer:
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
-                 gaussians: int = GAUSSIANS, max_hmms: int = 3000, phone_loop: bool = True,
+                 gaussians: int = GAUSSIANS, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
+                 loop_downsampling: int = LOOP_DOWNSAMPLING,
                  model: str | os.PathLike | None = None, **config: Any) -> None:
         from pocketsphinx import Decoder
 
@@ -823,7 +845,8 @@ class Recognizer:
                 or not 0 < phone_penalty <= 1:
             raise KnowbotError(f"phone_penalty must be a number in (0, 1], not {phone_penalty!r}",
                                field="phone_penalty")
-        for name, value, low, high in (("gaussians", gaussians, 1, 64), ("max_hmms", max_hmms, 100, None)):
+        for name, value, low, high in (("gaussians", gaussians, 1, 64), ("max_hmms", max_hmms, 100, None),
+                                       ("loop_downsampling", loop_downsampling, 1, 4)):
             if isinstance(value, bool) or not isinstance(value, int) or value < low \
                     or (high is not None and value > high):
                 raise KnowbotError(f"{name} must be an integer {low}..{high if high else ''}, not {value!r}",
@@ -870,7 +893,7 @@ class Recognizer:
             # scoring every senone made it the costlier of the two passes (0.067 x real time of 0.157)
             self._loop = None
             if self.phone_loop:
-                loop_settings = dict(settings, compallsen=False)
+                loop_settings = dict(settings, compallsen=False, ds=int(loop_downsampling))
                 self._loop = Decoder(**loop_settings)
                 _apply_feature_settings(self._loop, loop_settings)
                 self._loop.add_allphone_file(PHONE_LOOP)

@@ -90,16 +90,75 @@ def test_small_grammar_details():
     assert not g.accepts("go to the") and not g.accepts("go to luca luca") and not g.accepts("")
     # deterministic: one arc per state and word
     assert len({(a, w) for a, _, w in g.arcs}) == len(g.arcs)
-    start, final, trans = g.transitions()
+    start, final, trans = g.transitions(shared=False)
     assert final == g.n_states and all(len(t) == 3 for t in trans if t[1] == final)
     words = [t for t in trans if len(t) == 4]
     assert len(words) == len(g.arcs)
     for s in range(g.n_states):  # "uniform": a state's ways on share its probability
         ways = [t[2] for t in trans if t[0] == s]
         assert not ways or abs(sum(ways) - 1.0) < 1e-9
+    assert all(t[2] == 1.0 for t in g.transitions("flat", shared=False)[2])
     assert all(t[2] == 1.0 for t in g.transitions("flat")[2])
     with pytest.raises(KnowbotError, match="weighting"):
         g.transitions("zipf")
+
+
+def _network_walk(start: int, final: int, trans: list[tuple], words: list[str]) -> float:
+    """The best probability of ``words`` on a network of word and null transitions, following one null
+    transition at a time as pocketsphinx does (0.0 when the network does not generate them)."""
+    word_arcs: dict[tuple[int, str], list] = {}
+    null_arcs: dict[int, list] = {}
+    for t in trans:
+        if len(t) == 4:
+            word_arcs.setdefault((t[0], t[3]), []).append((t[1], t[2]))
+        else:
+            null_arcs.setdefault(t[0], []).append((t[1], t[2]))
+
+    def one_null(states: dict[int, float]) -> dict[int, float]:
+        out = dict(states)
+        for s, p in states.items():
+            for d, q in null_arcs.get(s, ()):
+                out[d] = max(out.get(d, 0.0), p * q)
+        return out
+
+    states = one_null({start: 1.0})
+    for w in words:
+        nxt: dict[int, float] = {}
+        for s, p in states.items():
+            for d, q in word_arcs.get((s, w), ()):
+                nxt[d] = max(nxt.get(d, 0.0), p * q)
+        states = one_null(nxt)
+    return states.get(final, 0.0)
+
+
+@pytest.mark.parametrize("jsgf", [SMALL, command_grammar()], ids=["small", "command"])
+def test_shared_arcs_keep_the_language_and_the_probabilities(jsgf):
+    g = compile_jsgf(jsgf)
+    plain, shared = g.transitions(shared=False), g.transitions()
+    n_words = sum(len(t) == 4 for t in shared[2])
+    assert n_words < len(g.arcs)
+    if jsgf is not SMALL:  # the nouns after "the" and after "the red" are one copy: 108,000 -> 44,000
+        assert n_words < 0.5 * len(g.arcs)
+    # the null transitions are closed: pocketsphinx follows one per frame
+    nulls = {(t[0], t[1]) for t in shared[2] if len(t) == 3}
+    assert all((a, c) in nulls for a, b in nulls for b2, c in nulls if b == b2)
+    rng = random.Random(11)
+    rules, top = _parse(jsgf)
+    vocab = sorted(g.words)
+    for _ in range(200):
+        a = _expand(rules[top], rules, rng)
+        c = _mutate(a, vocab, rng)
+        for sentence in (a, c):
+            p_plain, p_shared = _network_walk(*plain, sentence), _network_walk(*shared, sentence)
+            assert (p_plain > 0) == g.accepts(sentence) == (p_shared > 0), sentence
+            assert p_shared == pytest.approx(p_plain, rel=1e-9), sentence
+    # pocketsphinx reads the shared network as the same grammar
+    r = Recognizer({"g": jsgf})
+    fsg = r._decoder.create_fsg("check", *shared)
+    for _ in range(100):
+        a = _expand(rules[top], rules, rng)
+        c = _mutate(a, vocab, rng)
+        assert fsg.accept(" ".join(a)) and bool(fsg.accept(" ".join(c))) == g.accepts(c), c
 
 
 def test_repeats_void_and_what_is_left_to_pocketsphinx():
