@@ -100,8 +100,7 @@ def main() -> int:
         from knowbot.language.grammar import active_grammars
         from knowbot.language.jsgf import to_jsgf
 
-        sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "tools"))
-        from word_penalty_dev import corpus_lexicon  # noqa: E402
+        from knowbot.experiments.language import corpus_lexicon
 
         corpus = load_corpus()
         small = to_jsgf(corpus_lexicon(corpus), active_grammars([]), name="command")
@@ -133,7 +132,7 @@ def main() -> int:
                     name = f"recognition_{key}" + ("" if model is None else "_adapted")
                     doc[name] = {
                         "grammar": big_source if key == "command_grammar" else
-                        "table-3.5's: the command rules with the corpus's names (tools/word_penalty_dev.py corpus_lexicon)",
+                        "table-3.5's: the command rules with the corpus's names (knowbot.experiments.language.corpus_lexicon)",
                         "grammar_bytes": len(grammar), "model": mname, "setup_seconds": round(setup2, 2),
                         "utterances": len(cmds), "repeats": args.repeats, "audio_seconds": round(s2, 2),
                         "cpu_seconds": round(c2, 3), "real_time_factor_cpu": round(c2 / s2, 4) if s2 else None,

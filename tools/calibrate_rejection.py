@@ -14,6 +14,7 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
 
     .venv/bin/python tools/calibrate_rejection.py [--max-false 0.04] [--grammars sample,commands] [--json cases.json]
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled   # ADAPTED_MARGIN_OFFSET
+    .venv/bin/python tools/calibrate_rejection.py --set loop_downsampling=1  # with other Recognizer settings
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
 knowbot.experiments.speech.enrolled_model), and the margin chosen is the adapted models' (ADAPTED_MARGIN_*).
@@ -73,7 +74,13 @@ def main() -> int:
     ap.add_argument("--adapted", metavar="DIR",
                     help="recognise with each voice's speaker-adapted model (enrollment prompts, clean; made in DIR) "
                          "and choose ADAPTED_MARGIN_WEIGHTS and ADAPTED_MARGIN_OFFSET")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a Recognizer setting to calibrate with (a JSON value), e.g. --set gaussians=8")
     args = ap.parse_args()
+    try:
+        settings = {k: json.loads(v) for k, v in (a.split("=", 1) for a in args.set)}
+    except ValueError:
+        ap.error(f"--set takes KEY=VALUE with a JSON value, not {args.set}")
     sets, dump = {}, []
     models = {}
     if args.adapted:
@@ -86,7 +93,7 @@ def main() -> int:
         jsgf, sentences = dev_sets(which)
         cases = []
         for voices, kw in ([((v,), {"model": models[v]}) for v in VOICES] if models else [(VOICES, {})]):
-            rec = Recognizer({"commands": jsgf}, **kw)
+            rec = Recognizer({"commands": jsgf}, **kw, **settings)
             cases += run_cases(rec, sentences, "dev", voices, (None,), progress=f"calibrate {which}")[0]
         feats = [(c.group == "in grammar", [c.recognition.scores[k] for k in KEYS] if c.recognition.scores else None)
                  for c in cases]

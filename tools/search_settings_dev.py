@@ -24,7 +24,7 @@ from knowbot.language.grammar import active_grammars
 from knowbot.language.jsgf import to_jsgf
 from knowbot.language.parse import tokenize
 from knowbot.language.speech import Recognizer, synthesize
-from word_penalty_dev import corpus_lexicon
+from knowbot.experiments.language import corpus_lexicon
 
 VOICES = ("en-us", "en-gb")
 

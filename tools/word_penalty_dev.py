@@ -8,25 +8,12 @@ pocketsphinx's defaults for those (word insertion probability 0.65, phone insert
 """
 from __future__ import annotations
 
-from knowbot.experiments.language import load_corpus
+from knowbot.experiments.language import corpus_lexicon, load_corpus
 from knowbot.experiments.speech import speech_run, wer
 from knowbot.language.grammar import active_grammars
 from knowbot.language.jsgf import to_jsgf
-from knowbot.language.lexicon import Lexicon
-from knowbot.language.parse import default_parser, tokenize
+from knowbot.language.parse import tokenize
 from knowbot.language.speech import Recognizer
-
-
-def corpus_lexicon(commands: list[dict]) -> Lexicon:
-    """The parser's lexicon limited to the names made of the corpus's words (as table-3.5 does)."""
-    vocab = {w for c in commands for w in tokenize(c["text"])}
-    full, small = default_parser().lexicon, Lexicon()
-    for t, e in full.entries.items():
-        if all(w in vocab for w in t) and t not in full.plural_forms:
-            small.entries[t] = e
-            small.first[t[0]] = max(small.first.get(t[0], 0), len(t))
-    small.relations, small.proper = full.relations, set(full.proper)
-    return small
 
 
 def main() -> int:

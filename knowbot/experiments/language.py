@@ -4,7 +4,7 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from collections import Counter
 from pathlib import Path
-from typing import Any, Iterable
+from typing import Any, Iterable, Sequence
 
 from knowbot.errors import KnowbotError
 from knowbot.experiments import ExperimentResult, register
@@ -123,6 +123,25 @@ def load_corpus(path: Path | None = None) -> list[dict]:
     return cmds
 
 
+def corpus_lexicon(commands: Sequence[dict], lexicon: Any = None) -> Any:
+    """The parser's lexicon (``lexicon``, default the default parser's) limited to the names made of the
+    commands' words, without plural forms: the names of the corpus's world, which table-3.5's speech
+    grammars use (a robot's recogniser knows the words of its building; the whole taxonomy is the
+    command grammar's)."""
+    from knowbot.language.lexicon import Lexicon
+    from knowbot.language.parse import default_parser, tokenize
+
+    full = lexicon if lexicon is not None else default_parser().lexicon
+    vocab = {w for c in commands for w in tokenize(c["text"])}
+    small = Lexicon()
+    for t, e in full.entries.items():
+        if all(w in vocab for w in t) and t not in full.plural_forms:
+            small.entries[t] = e
+            small.first[t[0]] = max(small.first.get(t[0], 0), len(t))
+    small.relations, small.proper = full.relations, set(full.proper)
+    return small
+
+
 def recognition_scores(items: Iterable[tuple[dict, list[Any]]]) -> dict[str, float]:
     """Action Recognition (the right frame) and Full Command Recognition (the frame and all its
     elements, type and words, right) as precision / recall / F1 over the corpus (thesis Table 3.5)."""
@@ -180,20 +199,10 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
             notes.append("speech: knowbot.experiments.speech is not available in this build")
         if speech_run is not None:
             from knowbot.language.jsgf import to_jsgf
-            from knowbot.language.lexicon import Lexicon
             from knowbot.language.speech import Recognizer
 
-            # the recogniser's grammar: the same rules, with the names of this corpus's world (a robot's
-            # recogniser knows the words of its building, not the whole taxonomy: the full one is too slow)
-            vocab = {w for c in cmds for w in tokenize(c["text"])}
-            small = Lexicon()
-            full = parser.lexicon
-            for t, e in full.entries.items():
-                if all(w in vocab for w in t) and t not in full.plural_forms:
-                    small.entries[t] = e
-                    small.first[t[0]] = max(small.first.get(t[0], 0), len(t))
-            small.relations = full.relations
-            small.proper = set(full.proper)
+            # the recogniser's grammar: the same rules, with the names of this corpus's world
+            small = corpus_lexicon(cmds, parser.lexicon)
             # contextual grammars (thesis §3.4.3): each command is heard on the grammar of its context,
             # the command grammar plus the context's (categorize, confirm, which place)
             contexts = sorted({c["context"] for c in cmds})

@@ -809,6 +809,10 @@ class Recognizer:
         max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (``MAX_HMMS``).
         loop_downsampling: the phone loop scores Gaussians every this many frames, pocketsphinx's ``ds``
             (``LOOP_DOWNSAMPLING``); the grammar pass scores every frame.
+        denoise: take steady background noise out of the audio first
+            (:func:`knowbot.language.denoise.denoise`; clean audio passes unchanged). Default: with
+            pocketsphinx's model, not with a speaker adaptation (adapted on noisy enrollment copies, it
+            gained nothing from it).
         phone_loop: also decode each utterance with an unconstrained phone loop and measure the
             grammar's words against it (default). Without it the scores are relative to each frame's
             best senone only: one pass instead of two and as good on clean development sentences, but
@@ -829,7 +833,7 @@ class Recognizer:
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
                  gaussians: int = GAUSSIANS, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
-                 loop_downsampling: int = LOOP_DOWNSAMPLING,
+                 loop_downsampling: int = LOOP_DOWNSAMPLING, denoise: bool | None = None,
                  model: str | os.PathLike | None = None, **config: Any) -> None:
         from pocketsphinx import Decoder
 
@@ -877,6 +881,7 @@ class Recognizer:
                         fsgusealtpron=bool(alt_pronunciations), compallsen=True, pip=float(phone_penalty),
                         topn=int(gaussians), maxhmmpf=int(max_hmms))
         self.model = None if model is None else str(model)
+        adapted = False
         self.margin_weights, self.margin_offset = dict(MARGIN_WEIGHTS), MARGIN_OFFSET
         if model is not None:
             from knowbot.language.adapt import MANIFEST, model_settings
@@ -884,6 +889,8 @@ class Recognizer:
             settings.update(model_settings(model))
             if (Path(model) / MANIFEST).is_file():
                 self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
+                adapted = True
+        self.denoise = (not adapted) if denoise is None else bool(denoise)
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
@@ -1113,6 +1120,10 @@ class Recognizer:
                           "split the recording (recognize_stream, `knowbot listen --stream`)")
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
+        if self.denoise:
+            from knowbot.language.denoise import denoise
+
+            x = denoise(x)
         prepared = prepare_audio(x, self.noise_floor, self.margin_seconds)
         if prepared is None:
             # steady noise (a fan, white noise): the margin is measured where sound rises over the noise,

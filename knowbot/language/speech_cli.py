@@ -32,6 +32,9 @@ def register(sub: Any, parser_class: type) -> None:
                     help="split the recording into utterances and recognise each (one JSON document per line with --json)")
     li.add_argument("--model", metavar="DIR",
                     help="recognise with this acoustic model or speaker adaptation (made by knowbot adapt)")
+    li.add_argument("--no-denoise", dest="denoise", action="store_false", default=None,
+                    help="do not take steady background noise out first (by default it is, with pocketsphinx's "
+                         "model; an adapted --model does without)")
     li.add_argument("--json", action="store_true", help='print {"text", "confidence", "rejected", "frames", ...}')
     li.set_defaults(func=_listen)
 
@@ -119,7 +122,7 @@ def _listen(args: argparse.Namespace) -> int:
     from knowbot.language.speech import Recognizer
 
     jsgf, name = _grammar_text(args)
-    rec = Recognizer({name: jsgf}, threshold=args.threshold, model=args.model)
+    rec = Recognizer({name: jsgf}, threshold=args.threshold, model=args.model, denoise=args.denoise)
     results = list(rec.recognize_stream(args.wav)) if args.stream else [rec.recognize(args.wav)]
     docs = []
     for r in results:
