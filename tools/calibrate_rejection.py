@@ -14,7 +14,8 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
 
     .venv/bin/python tools/calibrate_rejection.py [--max-false 0.04] [--grammars sample,commands] [--json cases.json]
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled   # ADAPTED_MARGIN_OFFSET
-    .venv/bin/python tools/calibrate_rejection.py --set loop_downsampling=1  # with other Recognizer settings
+    .venv/bin/python tools/calibrate_rejection.py --set loop_downsampling=2  # with other Recognizer settings
+    .venv/bin/python tools/calibrate_rejection.py --from-json cases.json [--adapted x]  # choose again, no recognition
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
 knowbot.experiments.speech.enrolled_model), and the margin chosen is the adapted models' (ADAPTED_MARGIN_*).
@@ -34,6 +35,10 @@ KEYS = ("score", "glob", "absorbed", "words", "worst")
 # the raw per-frame score ("score") is left out (weight 0): it falls with the noise level, and a margin
 # leaning on it, chosen on clean dev sentences, rejected every in-grammar command of the rejection
 # experiment at 10 dB SNR; the others are measured against the phone loop over the same audio
+TARGET = 0.9
+"""The issue's target: at least 90 % of out-of-grammar utterances rejected (with at most 5 % of in-grammar
+ones). With pocketsphinx's model only the sample grammar can reach it, and the rates' sum alone chose
+88 % / 48 % (sample / command grammar) over 91 % / 43 %."""
 GRID = ((0.0,), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5), (0.0, 0.1, 0.25, 0.5))
 
 
@@ -51,7 +56,8 @@ def dev_sets(which: str) -> tuple[str, dict]:
 
 def choose(sets: dict[str, tuple[list, list]], max_false: float) -> tuple[tuple, float, dict]:
     """The grid's best weights: the threshold is the lowest of the grammars' ``max_false`` quantiles of
-    in-grammar margins; the most out-of-grammar utterances rejected wins, then the smallest weights."""
+    in-grammar margins; the most grammars on which ``TARGET`` of out-of-grammar utterances are rejected
+    wins, then the most rejected (the rates summed over the grammars), then the smallest weights."""
     best = None
     for w in itertools.product(*GRID):
         if not any(w):
@@ -59,7 +65,8 @@ def choose(sets: dict[str, tuple[list, list]], max_false: float) -> tuple[tuple,
         thr = min(sorted(np.dot(w, f) if f else -1e9 for f in ig)[int(max_false * len(ig))]
                   for ig, _ in sets.values())
         rejected = {g: sum(1 for f in og if not f or np.dot(w, f) < thr) for g, (_, og) in sets.items()}
-        key = (sum(r / len(sets[g][1]) for g, r in rejected.items()), -sum(abs(x) for x in w))
+        rates = [r / len(sets[g][1]) for g, r in rejected.items()]
+        key = (sum(x >= TARGET for x in rates), sum(rates), -sum(abs(x) for x in w))
         if best is None or key > best[0]:
             best = (key, w, thr, rejected)
     return best[1], best[2], best[3]
@@ -74,6 +81,7 @@ def main() -> int:
     ap.add_argument("--adapted", metavar="DIR",
                     help="recognise with each voice's speaker-adapted model (enrollment prompts, clean; made in DIR) "
                          "and choose ADAPTED_MARGIN_WEIGHTS and ADAPTED_MARGIN_OFFSET")
+    ap.add_argument("--from-json", metavar="FILE", help="choose from measurements written by --json (no recognition)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a Recognizer setting to calibrate with (a JSON value), e.g. --set gaussians=8")
     args = ap.parse_args()
@@ -83,13 +91,22 @@ def main() -> int:
         ap.error(f"--set takes KEY=VALUE with a JSON value, not {args.set}")
     sets, dump = {}, []
     models = {}
-    if args.adapted:
+    if args.from_json:
+        with open(args.from_json) as fh:
+            dump = json.load(fh)
+        args.adapted = args.adapted or None
+        for which in dict.fromkeys(c["grammar"] for c in dump):
+            feats = [(c["set"] == "in grammar", [c["scores"][k] for k in KEYS] if c["scores"] else None)
+                     for c in dump if c["grammar"] == which]
+            sets[which] = ([f for i, f in feats if i], [f for i, f in feats if not i])
+        args.grammars = ""
+    if args.adapted and not args.from_json:
         from pathlib import Path
 
         from knowbot.experiments.speech import enrolled_model
 
         models = {v: enrolled_model(v, Path(args.adapted) / v) for v in VOICES}
-    for which in args.grammars.split(","):
+    for which in filter(None, args.grammars.split(",")):
         jsgf, sentences = dev_sets(which)
         cases = []
         for voices, kw in ([((v,), {"model": models[v]}) for v in VOICES] if models else [(VOICES, {})]):
@@ -100,11 +117,11 @@ def main() -> int:
         sets[which] = ([f for i, f in feats if i], [f for i, f in feats if not i])
         dump += [{"grammar": which, "text": c.text, "set": c.group, "voice": c.voice, "scores": c.recognition.scores,
                   "hypothesis": c.recognition.text} for c in cases]
-    if args.json:
+    if args.json and not args.from_json:
         with open(args.json, "w") as fh:
             json.dump(dump, fh, indent=1)
     w, thr, rejected = choose(sets, args.max_false)
-    prefix = "ADAPTED_" if models else ""
+    prefix = "ADAPTED_" if models or args.adapted else ""
     print(f"{prefix}MARGIN_WEIGHTS =", dict(zip(KEYS, w)))
     print(f"{prefix}MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
     for g, (ig, og) in sets.items():

@@ -648,8 +648,8 @@ _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 # of 80 ms or more. Chosen by tools/calibrate_rejection.py on development sentences only, on both the
 # sample grammar and the command grammar (in-grammar rejected at most 4 % on each), with the phone
 # loop and without the raw ``score`` (it falls with the noise level): on dev, 91.0 % of
-# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 41.7 % with
-# 3.6 % (command grammar).
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 43.3 % with
+# 3.6 % (command grammar), with GAUSSIANS, LOOP_DOWNSAMPLING and MAX_HMMS as they are.
 MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -100.0, "words": 0.5, "worst": 0.0}
 MARGIN_OFFSET = -62.7
 """The margin at which the confidence is 0.5 (the default threshold)."""
@@ -659,9 +659,11 @@ MARGIN_SCALE = 3.0
 # The margin for a speaker-adapted model (``Recognizer(model=...)`` on an adaptation made by
 # knowbot.language.adapt): its in-grammar paths score much closer to the phone loop, so the measurements
 # separate differently. Chosen by ``tools/calibrate_rejection.py --adapted`` on the same development
-# sentences, each voice recognised with its model adapted on the enrollment prompts (clean): 98.0 % of
-# out-of-grammar utterances rejected with 3.8 % of in-grammar ones on the sample grammar's dev, 91.7 %
-# with 3.6 % on the command grammar's.
+# sentences, each voice recognised with its model adapted on the enrollment prompts (clean), with
+# ADAPTED_GAUSSIANS, ADAPTED_LOOP_DOWNSAMPLING and MAX_HMMS: 94.0 % of out-of-grammar utterances rejected
+# with 3.8 % of in-grammar ones on the sample grammar's dev, 88.3 % with 0.0 % on the command grammar's
+# (with 8 Gaussians, the loop on every frame and 3000 HMMs, the same weights and offset gave 98.0 % / 3.8 %
+# and 91.7 % / 3.6 %).
 ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -200.0, "words": 0.25,
                                             "worst": 0.0}
 ADAPTED_MARGIN_OFFSET = -13.7
@@ -693,15 +695,22 @@ reset for every utterance: WER en-us / en-gb 0.131 / 0.414 with pip 1.0 and topn
 pip 0.5, 0.131 / 0.316 with pip 0.5 and topn 8 (pip 0.25: 0.160 / 0.344, 0.7: 0.127 / 0.357). With
 everything as shipped, ``tools/word_penalty_dev.py``: 0.139 / 0.344."""
 
-GAUSSIANS = 4
-"""Gaussians scored per codebook in each frame (pocketsphinx's ``topn``, its default 4). 8 was a little
-more accurate with pocketsphinx's model and no more accurate with an adapted one, at a cost in proportion:
-the grammar pass scores every senone (``compallsen``). ``tools/search_settings_dev.py`` with
-``MAX_HMMS`` 1500, dev WER on table-3.5's grammars / on the command grammar, en-us and en-gb:
-pocketsphinx's model 0.143 / 0.201 and 0.340 / 0.450 with 4 Gaussians, 0.131 / 0.196 and 0.324 / 0.445
-with 8; adapted 0.041 / 0.048 and 0.082 / 0.072 with 4, 0.037 / 0.048 and 0.082 / 0.072 with 8; the
-whole recognition took 0.095 - 0.098 x real time on the command grammar with 4 (model) and
-0.111 - 0.119 with 8 in that run."""
+GAUSSIANS = 8
+"""Gaussians scored per codebook in each frame with pocketsphinx's model (its ``topn``, default 4): see
+``PHONE_PENALTY``. ``tools/search_settings_dev.py`` with ``MAX_HMMS`` 1500, dev WER on table-3.5's grammars
+/ on the command grammar, en-us and en-gb: 0.131 / 0.196 and 0.324 / 0.445 with 8, 0.143 / 0.201 and
+0.340 / 0.450 with 4; the rejection margin chosen on dev (``tools/calibrate_rejection.py``) rejected 91 %
+/ 43 % of the out-of-grammar dev sentences (sample / command grammar) with 8, 90 % / 40 % with 4 and 83 % /
+48 % with 4 and ``LOOP_DOWNSAMPLING`` 2 (``--set gaussians=4 --set loop_downsampling=2``). The grammar pass scores every
+senone (``compallsen``), at a cost in proportion: 4 took the whole recognition on the command grammar from
+0.111 - 0.119 to 0.095 - 0.098 x real time in that run, which a speaker adaptation gets with
+``ADAPTED_GAUSSIANS``."""
+
+ADAPTED_GAUSSIANS = 4
+"""Gaussians per codebook and frame with a speaker adaptation: as accurate as 8 on the development commands
+(``tools/search_settings_dev.py``: WER 0.041 / 0.048 and 0.082 / 0.072 with 4, 0.037 / 0.048 and
+0.082 / 0.072 with 8) and faster (0.073 - 0.075 x real time on the command grammar with 4, 0.095 with 8,
+in one run)."""
 
 MAX_HMMS = 1500
 """Most HMMs the grammar search keeps active per frame (pocketsphinx's ``maxhmmpf``). The command
@@ -711,10 +720,16 @@ model and 8 Gaussians, en-us; 38 of 42 adapted with either), at 0.089 instead of
 table-3.5's grammars and 0.111 instead of 0.126 on the command grammar."""
 
 
-LOOP_DOWNSAMPLING = 2
-"""The phone loop scores Gaussians on every other frame and reuses them in between (pocketsphinx's ``ds``):
-its scores are only the reference the rejection margin compares the grammar path with, and this halves
-its cost (0.024 -> 0.014 x real time on dev commands)."""
+LOOP_DOWNSAMPLING = 1
+"""The phone loop scores Gaussians every this many frames with pocketsphinx's model (its ``ds``): every
+frame. On every other frame the loop costs half (0.024 -> 0.014 x real time on dev commands), but the
+margin chosen on dev rejected fewer out-of-grammar sentences (90 % / 40 % on the sample / command grammar
+against 91 % / 43 %, ``tools/calibrate_rejection.py --set loop_downsampling=2``)."""
+
+ADAPTED_LOOP_DOWNSAMPLING = 2
+"""With a speaker adaptation the phone loop scores Gaussians on every other frame and reuses them in
+between: its scores are only the reference the margin compares the grammar path with, and with an
+adapted model's sharper scores the margin chosen on dev separates as well (``ADAPTED_MARGIN_OFFSET``)."""
 
 
 def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
@@ -805,10 +820,12 @@ class Recognizer:
             slower on large grammars.
         arc_weighting: the minimal network's arc probabilities (``knowbot.language.fsg.WEIGHTINGS``).
         phone_penalty: pocketsphinx's phone insertion probability ``pip`` (``PHONE_PENALTY``).
-        gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``).
+        gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``,
+            ``ADAPTED_GAUSSIANS`` with a speaker adaptation).
         max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (``MAX_HMMS``).
         loop_downsampling: the phone loop scores Gaussians every this many frames, pocketsphinx's ``ds``
-            (``LOOP_DOWNSAMPLING``); the grammar pass scores every frame.
+            (``LOOP_DOWNSAMPLING``, ``ADAPTED_LOOP_DOWNSAMPLING`` with a speaker adaptation); the grammar
+            pass scores every frame.
         denoise: take steady background noise out of the audio first
             (:func:`knowbot.language.denoise.denoise`; clean audio passes unchanged). Default: with
             pocketsphinx's model, not with a speaker adaptation (adapted on noisy enrollment copies, it
@@ -832,8 +849,8 @@ class Recognizer:
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
-                 gaussians: int = GAUSSIANS, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
-                 loop_downsampling: int = LOOP_DOWNSAMPLING, denoise: bool | None = None,
+                 gaussians: int | None = None, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
+                 loop_downsampling: int | None = None, denoise: bool | None = None,
                  model: str | os.PathLike | None = None, **config: Any) -> None:
         from pocketsphinx import Decoder
 
@@ -845,6 +862,15 @@ class Recognizer:
         self.network = network
         self.arc_weighting = arc_weighting
         self.phone_loop = bool(phone_loop)
+        self.model = None if model is None else str(model)
+        from knowbot.language.adapt import MANIFEST
+
+        # a speaker adaptation (knowbot.language.adapt) has its own defaults: ADAPTED_*
+        adapted = model is not None and (Path(model) / MANIFEST).is_file()
+        if gaussians is None:
+            gaussians = ADAPTED_GAUSSIANS if adapted else GAUSSIANS
+        if loop_downsampling is None:
+            loop_downsampling = ADAPTED_LOOP_DOWNSAMPLING if adapted else LOOP_DOWNSAMPLING
         if isinstance(phone_penalty, bool) or not isinstance(phone_penalty, (int, float)) \
                 or not 0 < phone_penalty <= 1:
             raise KnowbotError(f"phone_penalty must be a number in (0, 1], not {phone_penalty!r}",
@@ -880,16 +906,13 @@ class Recognizer:
                         pbeam=beam, wbeam=word_beam, samprate=SAMPLE_RATE, wip=float(word_penalty),
                         fsgusealtpron=bool(alt_pronunciations), compallsen=True, pip=float(phone_penalty),
                         topn=int(gaussians), maxhmmpf=int(max_hmms))
-        self.model = None if model is None else str(model)
-        adapted = False
         self.margin_weights, self.margin_offset = dict(MARGIN_WEIGHTS), MARGIN_OFFSET
         if model is not None:
-            from knowbot.language.adapt import MANIFEST, model_settings
+            from knowbot.language.adapt import model_settings
 
             settings.update(model_settings(model))
-            if (Path(model) / MANIFEST).is_file():
-                self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
-                adapted = True
+        if adapted:
+            self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
         self.denoise = (not adapted) if denoise is None else bool(denoise)
         settings.update(config)
         try:

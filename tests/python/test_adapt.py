@@ -151,6 +151,21 @@ def test_map_adaptation_writes_a_model(gb_model):
     assert len(base_means) == len(means) and base_means != means  # the means moved towards the speaker
 
 
+def test_an_adaptation_has_its_own_defaults(gb_model):
+    from knowbot.language import speech
+
+    out, _ = gb_model
+    rec = Recognizer({"commands": GRAMMAR}, model=out)
+    assert rec._decoder.config["topn"] == speech.ADAPTED_GAUSSIANS == 4
+    assert rec._loop.config["ds"] == speech.ADAPTED_LOOP_DOWNSAMPLING == 2
+    assert (rec.margin_offset, rec.denoise) == (speech.ADAPTED_MARGIN_OFFSET, False)
+    mine = Recognizer({"commands": GRAMMAR}, model=out, gaussians=8, loop_downsampling=1, denoise=True)
+    assert (mine._decoder.config["topn"], mine._loop.config["ds"], mine.denoise) == (8, 1, True)
+    base = Recognizer({"commands": GRAMMAR})
+    assert (base._decoder.config["topn"], base._loop.config["ds"], base.margin_offset, base.denoise) == \
+        (speech.GAUSSIANS, speech.LOOP_DOWNSAMPLING, speech.MARGIN_OFFSET, True)
+
+
 def _exact(model: Path | None, speak) -> list[str]:
     """The held-out commands (en-gb) recognised exactly, with ``model`` or pocketsphinx's own."""
     rec = Recognizer({"commands": GRAMMAR}, model=model)
