@@ -647,11 +647,11 @@ _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 # per frame (minus the phone loop's over the same frames); ``worst``: the lowest of those among words
 # of 80 ms or more. Chosen by tools/calibrate_rejection.py on development sentences only, on both the
 # sample grammar and the command grammar (in-grammar rejected at most 4 % on each), with the phone
-# loop and without the raw ``score`` (it falls with the noise level): on dev, 91.0 % of
-# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 43.3 % with
-# 3.6 % (command grammar), with GAUSSIANS, LOOP_DOWNSAMPLING and MAX_HMMS as they are.
+# loop and without the raw ``score`` (it falls with the noise level): on dev, 90.0 % of
+# out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 40.0 % with
+# 3.6 % (command grammar); with 8 Gaussians the same weights, offset -62.7: 91.0 % / 3.8 %, 43.3 % / 3.6 %.
 MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -100.0, "words": 0.5, "worst": 0.0}
-MARGIN_OFFSET = -62.7
+MARGIN_OFFSET = -65.7
 """The margin at which the confidence is 0.5 (the default threshold)."""
 MARGIN_SCALE = 3.0
 """Margin units per logit of confidence."""
@@ -660,7 +660,7 @@ MARGIN_SCALE = 3.0
 # knowbot.language.adapt): its in-grammar paths score much closer to the phone loop, so the measurements
 # separate differently. Chosen by ``tools/calibrate_rejection.py --adapted`` on the same development
 # sentences, each voice recognised with its model adapted on the enrollment prompts (clean), with
-# ADAPTED_GAUSSIANS, ADAPTED_LOOP_DOWNSAMPLING and MAX_HMMS: 94.0 % of out-of-grammar utterances rejected
+# GAUSSIANS, ADAPTED_LOOP_DOWNSAMPLING and MAX_HMMS: 94.0 % of out-of-grammar utterances rejected
 # with 3.8 % of in-grammar ones on the sample grammar's dev, 88.3 % with 0.0 % on the command grammar's
 # (with 8 Gaussians, the loop on every frame and 3000 HMMs, the same weights and offset gave 98.0 % / 3.8 %
 # and 91.7 % / 3.6 %).
@@ -695,22 +695,16 @@ reset for every utterance: WER en-us / en-gb 0.131 / 0.414 with pip 1.0 and topn
 pip 0.5, 0.131 / 0.316 with pip 0.5 and topn 8 (pip 0.25: 0.160 / 0.344, 0.7: 0.127 / 0.357). With
 everything as shipped, ``tools/word_penalty_dev.py``: 0.139 / 0.344."""
 
-GAUSSIANS = 8
-"""Gaussians scored per codebook in each frame with pocketsphinx's model (its ``topn``, default 4): see
-``PHONE_PENALTY``. ``tools/search_settings_dev.py`` with ``MAX_HMMS`` 1500, dev WER on table-3.5's grammars
-/ on the command grammar, en-us and en-gb: 0.131 / 0.196 and 0.324 / 0.445 with 8, 0.143 / 0.201 and
-0.340 / 0.450 with 4; the rejection margin chosen on dev (``tools/calibrate_rejection.py``) rejected 91 %
-/ 43 % of the out-of-grammar dev sentences (sample / command grammar) with 8, 90 % / 40 % with 4 and 83 % /
-48 % with 4 and ``LOOP_DOWNSAMPLING`` 2 (``--set gaussians=4 --set loop_downsampling=2``). The grammar pass scores every
-senone (``compallsen``), at a cost in proportion: 4 took the whole recognition on the command grammar from
-0.111 - 0.119 to 0.095 - 0.098 x real time in that run, which a speaker adaptation gets with
-``ADAPTED_GAUSSIANS``."""
-
-ADAPTED_GAUSSIANS = 4
-"""Gaussians per codebook and frame with a speaker adaptation: as accurate as 8 on the development commands
-(``tools/search_settings_dev.py``: WER 0.041 / 0.048 and 0.082 / 0.072 with 4, 0.037 / 0.048 and
-0.082 / 0.072 with 8) and faster (0.073 - 0.075 x real time on the command grammar with 4, 0.095 with 8,
-in one run)."""
+GAUSSIANS = 4
+"""Gaussians scored per codebook in each frame (pocketsphinx's ``topn``, its default 4). The grammar pass
+scores every senone (``compallsen``), at a cost in proportion to this. ``tools/search_settings_dev.py``
+with ``MAX_HMMS`` 1500, dev WER on table-3.5's grammars / on the command grammar, en-us and en-gb, with
+pocketsphinx's model: 0.143 / 0.201 and 0.340 / 0.450 with 4, 0.131 / 0.196 and 0.324 / 0.445 with 8; with
+an adapted one, 0.041 / 0.048 and 0.082 / 0.072 with 4, 0.037 / 0.048 and 0.082 / 0.072 with 8. The
+rejection margin chosen on dev (``tools/calibrate_rejection.py``) rejected 90 % / 40 % of the
+out-of-grammar dev sentences (sample / command grammar) with 4 and 91 % / 43 % with 8. On the command
+grammar 8 took the whole recognition to 0.113 x real time with pocketsphinx's model and 0.095 with an
+adapted one (``bench/bench_speech.py``; 8 was the setting before, see ``PHONE_PENALTY``)."""
 
 MAX_HMMS = 1500
 """Most HMMs the grammar search keeps active per frame (pocketsphinx's ``maxhmmpf``). The command
@@ -820,8 +814,7 @@ class Recognizer:
             slower on large grammars.
         arc_weighting: the minimal network's arc probabilities (``knowbot.language.fsg.WEIGHTINGS``).
         phone_penalty: pocketsphinx's phone insertion probability ``pip`` (``PHONE_PENALTY``).
-        gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``,
-            ``ADAPTED_GAUSSIANS`` with a speaker adaptation).
+        gaussians: Gaussians scored per codebook and frame, pocketsphinx's ``topn`` (``GAUSSIANS``).
         max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (``MAX_HMMS``).
         loop_downsampling: the phone loop scores Gaussians every this many frames, pocketsphinx's ``ds``
             (``LOOP_DOWNSAMPLING``, ``ADAPTED_LOOP_DOWNSAMPLING`` with a speaker adaptation); the grammar
@@ -849,7 +842,7 @@ class Recognizer:
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
-                 gaussians: int | None = None, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
+                 gaussians: int = GAUSSIANS, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
                  loop_downsampling: int | None = None, denoise: bool | None = None,
                  model: str | os.PathLike | None = None, **config: Any) -> None:
         from pocketsphinx import Decoder
@@ -867,8 +860,6 @@ class Recognizer:
 
         # a speaker adaptation (knowbot.language.adapt) has its own defaults: ADAPTED_*
         adapted = model is not None and (Path(model) / MANIFEST).is_file()
-        if gaussians is None:
-            gaussians = ADAPTED_GAUSSIANS if adapted else GAUSSIANS
         if loop_downsampling is None:
             loop_downsampling = ADAPTED_LOOP_DOWNSAMPLING if adapted else LOOP_DOWNSAMPLING
         if isinstance(phone_penalty, bool) or not isinstance(phone_penalty, (int, float)) \

@@ -156,10 +156,11 @@ def test_an_adaptation_has_its_own_defaults(gb_model):
 
     out, _ = gb_model
     rec = Recognizer({"commands": GRAMMAR}, model=out)
-    assert rec._decoder.config["topn"] == speech.ADAPTED_GAUSSIANS == 4
+    assert rec._decoder.config["topn"] == speech.GAUSSIANS == 4
     assert rec._loop.config["ds"] == speech.ADAPTED_LOOP_DOWNSAMPLING == 2
     assert (rec.margin_offset, rec.denoise) == (speech.ADAPTED_MARGIN_OFFSET, False)
     mine = Recognizer({"commands": GRAMMAR}, model=out, gaussians=8, loop_downsampling=1, denoise=True)
+    assert mine.margin_offset == speech.ADAPTED_MARGIN_OFFSET
     assert (mine._decoder.config["topn"], mine._loop.config["ds"], mine.denoise) == (8, 1, True)
     base = Recognizer({"commands": GRAMMAR})
     assert (base._decoder.config["topn"], base._loop.config["ds"], base.margin_offset, base.denoise) == \

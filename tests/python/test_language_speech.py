@@ -125,15 +125,15 @@ def test_decoder_settings_are_the_ones_given():
     with pytest.raises(KnowbotError, match="word_penalty"):
         Recognizer(g, word_penalty=0)
     # every senone scored (scores comparable across grammars), pip, topn, maxhmmpf as documented
-    assert d["compallsen"] is True and abs(d["pip"] - 0.5) < 1e-9 and d["topn"] == 8 and d["maxhmmpf"] == 1500
+    assert d["compallsen"] is True and abs(d["pip"] - 0.5) < 1e-9 and d["topn"] == 4 and d["maxhmmpf"] == 1500
     assert d["ds"] == 1
     # the phone loop: only the senones it reaches (a speaker adaptation's defaults: test_adapt.py)
     loop = Recognizer(g)._loop.config
-    assert loop["compallsen"] is False and loop["ds"] == 1 and loop["topn"] == 8
-    r3 = Recognizer(g, phone_penalty=1.0, gaussians=4, max_hmms=10000, loop_downsampling=2)
+    assert loop["compallsen"] is False and loop["ds"] == 1 and loop["topn"] == 4
+    r3 = Recognizer(g, phone_penalty=1.0, gaussians=8, max_hmms=10000, loop_downsampling=2)
     c3 = r3._decoder.config
-    assert abs(c3["pip"] - 1.0) < 1e-9 and c3["topn"] == 4 and c3["maxhmmpf"] == 10000
-    assert r3._loop.config["ds"] == 2 and r3._loop.config["topn"] == 4
+    assert abs(c3["pip"] - 1.0) < 1e-9 and c3["topn"] == 8 and c3["maxhmmpf"] == 10000
+    assert r3._loop.config["ds"] == 2 and r3._loop.config["topn"] == 8
     assert r3.phone_loop is True and Recognizer(g, phone_loop=False).phone_loop is False
     with pytest.raises(KnowbotError, match="phone_penalty"):
         Recognizer(g, phone_penalty=2.0)
