@@ -117,21 +117,18 @@ class WordGraph:
         for s in self.finals:
             eps.setdefault(s, {})[end] = p(s)
         # pocketsphinx follows one null transition per frame: give each state a direct one to every state
-        # its chain of null transitions reaches (the chains are short: each step has fewer arcs)
+        # its chain of null transitions reaches. A null transition goes to a state with fewer ways on (or
+        # as many and not final), so taking states in that order finds each chain's rest done already.
         closed: dict[int, dict[int, float]] = {}
-
-        def closure(s: int) -> dict[int, float]:
-            if s not in closed:
-                out: dict[int, float] = {}
-                for q, pq in eps.get(s, {}).items():
-                    out[q] = max(out.get(q, 0.0), pq)
-                    for r, pr in closure(q).items():
-                        out[r] = max(out.get(r, 0.0), pq * pr)
-                closed[s] = out
-            return closed[s]
-
+        for s in sorted(eps, key=lambda s: (ways[s], s in self.finals)):
+            reach: dict[int, float] = {}
+            for q, pq in eps[s].items():
+                reach[q] = max(reach.get(q, 0.0), pq)
+                for r, pr in closed.get(q, {}).items():
+                    reach[r] = max(reach.get(r, 0.0), pq * pr)
+            closed[s] = reach
         trans: list[tuple] = [(s, d, p(s), w) for s in range(self.n_states) for w, d in sorted(kept.get(s, ()))]
-        trans += [(s, q, pq) for s in sorted(eps) for q, pq in sorted(closure(s).items())]
+        trans += [(s, q, pq) for s in sorted(closed) for q, pq in sorted(closed[s].items())]
         return self.start, end, trans
 
     def shared_arcs(self) -> tuple[dict[int, set[tuple[str, int]]], dict[int, list[int]]]:

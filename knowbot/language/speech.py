@@ -703,15 +703,16 @@ pocketsphinx's model: 0.143 / 0.201 and 0.340 / 0.450 with 4, 0.131 / 0.196 and 
 an adapted one, 0.041 / 0.048 and 0.082 / 0.072 with 4, 0.037 / 0.048 and 0.082 / 0.072 with 8. The
 rejection margin chosen on dev (``tools/calibrate_rejection.py``) rejected 90 % / 40 % of the
 out-of-grammar dev sentences (sample / command grammar) with 4 and 91 % / 43 % with 8. On the command
-grammar 8 took the whole recognition to 0.113 x real time with pocketsphinx's model and 0.095 with an
-adapted one (``bench/bench_speech.py``; 8 was the setting before, see ``PHONE_PENALTY``)."""
+grammar the whole recognition took 0.113 x real time with 8 and pocketsphinx's model against 0.095 with 4
+(``bench/bench_speech.py``), and with an adapted one 0.095 against 0.073 - 0.075 (one run of
+``tools/search_settings_dev.py``). 8 was the setting before (see ``PHONE_PENALTY``)."""
 
 MAX_HMMS = 1500
 """Most HMMs the grammar search keeps active per frame (pocketsphinx's ``maxhmmpf``). The command
 grammar's search filled 3000 in every frame; with 1500 the words it got right were the same on the
 development commands (``tools/search_settings_dev.py``: 23 and 22 of 42 exactly right with pocketsphinx's
 model and 8 Gaussians, en-us; 38 of 42 adapted with either), at 0.089 instead of 0.094 x real time on
-table-3.5's grammars and 0.111 instead of 0.126 on the command grammar."""
+table-3.5's grammars and 0.111 instead of 0.126 on the command grammar (one run on a shared machine)."""
 
 
 LOOP_DOWNSAMPLING = 1

@@ -103,9 +103,9 @@ def test_small_grammar_details():
         g.transitions("zipf")
 
 
-def _network_walk(start: int, final: int, trans: list[tuple], words: list[str]) -> float:
-    """The best probability of ``words`` on a network of word and null transitions, following one null
-    transition at a time as pocketsphinx does (0.0 when the network does not generate them)."""
+def _network(start: int, final: int, trans: list[tuple]):
+    """The best probability of a sentence on a network of word and null transitions, following one null
+    transition at a time as pocketsphinx does (0.0 when the network does not generate it)."""
     word_arcs: dict[tuple[int, str], list] = {}
     null_arcs: dict[int, list] = {}
     for t in trans:
@@ -121,14 +121,16 @@ def _network_walk(start: int, final: int, trans: list[tuple], words: list[str]) 
                 out[d] = max(out.get(d, 0.0), p * q)
         return out
 
-    states = one_null({start: 1.0})
-    for w in words:
-        nxt: dict[int, float] = {}
-        for s, p in states.items():
-            for d, q in word_arcs.get((s, w), ()):
-                nxt[d] = max(nxt.get(d, 0.0), p * q)
-        states = one_null(nxt)
-    return states.get(final, 0.0)
+    def walk(words: list[str]) -> float:
+        states = one_null({start: 1.0})
+        for w in words:
+            nxt: dict[int, float] = {}
+            for s, p in states.items():
+                for d, q in word_arcs.get((s, w), ()):
+                    nxt[d] = max(nxt.get(d, 0.0), p * q)
+            states = one_null(nxt)
+        return states.get(final, 0.0)
+    return walk
 
 
 @pytest.mark.parametrize("jsgf", [SMALL, command_grammar()], ids=["small", "command"])
@@ -145,11 +147,12 @@ def test_shared_arcs_keep_the_language_and_the_probabilities(jsgf):
     rng = random.Random(11)
     rules, top = _parse(jsgf)
     vocab = sorted(g.words)
+    walk_plain, walk_shared = _network(*plain), _network(*shared)
     for _ in range(200):
         a = _expand(rules[top], rules, rng)
         c = _mutate(a, vocab, rng)
         for sentence in (a, c):
-            p_plain, p_shared = _network_walk(*plain, sentence), _network_walk(*shared, sentence)
+            p_plain, p_shared = walk_plain(sentence), walk_shared(sentence)
             assert (p_plain > 0) == g.accepts(sentence) == (p_shared > 0), sentence
             assert p_shared == pytest.approx(p_plain, rel=1e-9), sentence
     # pocketsphinx reads the shared network as the same grammar
