@@ -90,6 +90,13 @@ dispatch(instance, Req, Doc) :-
     kb(Req, KB), atom_string(L, Req.label),
     (   instance_doc(KB, L, Doc) -> true
     ;   format(string(M), "no instance labelled ~w is known", [L]), throw(error(knowbot(M, label), _)) ).
+%   The names the user can call an instance by: its label's words ("lab1", "lab 1", "lab one") and
+%   the words it was memorised with.
+dispatch(label_names, Req, Ws) :-
+    kb(Req, KB), atom_string(L, Req.label),
+    (   KB:inst(L, _) -> true
+    ;   format(string(M), "no instance labelled ~w is known", [L]), throw(error(knowbot(M, label), _)) ),
+    findall(W, ( KB:label_lex(F, R, L), atomic_list_concat([F|R], ' ', W) ), Ws0), sort(Ws0, Ws).
 dispatch(instances, Req, Docs) :-
     kb(Req, KB),
     (   Req.concept == null -> findall(L, KB:inst(L, _), Ls)

@@ -161,13 +161,36 @@ clumped_counts(S, Counts) :- clumped(S, P), maplist([K-N, N-K]>>true, P, Counts)
 area_label(KB, A, L) :- ( KB:map_area(A, L, _) -> true ; L = A ).
 
 %   An instance's label is also a name the user can say: "fire_extinguisher1" is
-%   "fire extinguisher1", "lab1" is also "lab 1".
+%   "fire extinguisher1", "lab1" is also "lab 1" and, spoken, "lab one" (a recogniser's words are
+%   letters only; "room12" is "room twelve", "desk07" "desk zero seven").
 label_words(KB, Label) :-
     text_tokens(Label, Ts),
     forall(label_variant(Ts, [F|R]), ( KB:label_lex(F, R, Label) -> true ; assertz(KB:label_lex(F, R, Label)) )).
 
 label_variant(Ts, Ts).
 label_variant(Ts, Vs) :- append(Front, [Last], Ts), split_digits(Last, W, D), append(Front, [W, D], Vs).
+label_variant(Ts, Vs) :-
+    append(Front, [Last], Ts), split_digits(Last, W, D), number_words(D, Ns), append(Front, [W|Ns], Vs).
+
+%!  number_words(+Digits:atom, -Words:list(atom)) is det.
+%   How a number in a label is said: 0-999 as a number ("twenty one", "one hundred five"), with a
+%   leading zero or more than three digits digit by digit.
+number_words(D, Ws) :-
+    atom_codes(D, Cs),
+    (   ( Cs = [0'0, _|_] ; length(Cs, L), L > 3 )
+    ->  maplist([C, W]>>( N is C - 0'0, unit_word(N, W) ), Cs, Ws)
+    ;   number_codes(N, Cs), below_thousand(N, Ws) ).
+
+below_thousand(N, Ws) :- N < 100, !, below_hundred(N, Ws).
+below_thousand(N, [U, hundred|Rest]) :-
+    H is N // 100, unit_word(H, U), R is N mod 100, ( R =:= 0 -> Rest = [] ; below_hundred(R, Rest) ).
+below_hundred(N, [W]) :- N < 20, !, unit_word(N, W).
+below_hundred(N, Ws) :-
+    T is N // 10, nth0(T, [_, _, twenty, thirty, forty, fifty, sixty, seventy, eighty, ninety], TW),
+    U is N mod 10, ( U =:= 0 -> Ws = [TW] ; unit_word(U, UW), Ws = [TW, UW] ).
+unit_word(N, W) :-
+    nth0(N, [zero, one, two, three, four, five, six, seven, eight, nine, ten, eleven, twelve, thirteen,
+             fourteen, fifteen, sixteen, seventeen, eighteen, nineteen], W).
 split_digits(A, W, D) :-
     atom_codes(A, Cs), append(Wc, Dc, Cs), Wc \== [], Dc = [D0|_], code_type(D0, digit),
     forall(member(X, Dc), code_type(X, digit)), last(Wc, L), \+ code_type(L, digit), !,

@@ -518,7 +518,8 @@ class Agent:
                     s.memorize.message = f"Ok, I have kept it and I have memorized the {self.kb.concept(self.kb.instance(s.memorize.label)['concept'])['name']}."
             if s.memorize.label:
                 concept = self.kb.instance(s.memorize.label)["concept"]
-                self.parser.learn(s.memorize.label.replace("_", " "), label=s.memorize.label, concept=concept)
+                for name in self.kb.label_names(s.memorize.label):  # "plant1", "plant 1", "plant one"
+                    self.parser.learn(name, label=s.memorize.label, concept=concept)
                 self._remember_view(s.memorize.label, concept)
         except KnowbotError as e:
             s.memorize = _Failed(f"I cannot memorize it: {e.problem}")

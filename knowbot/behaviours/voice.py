@@ -219,8 +219,10 @@ class VoiceChannel:
 
 
 def _speakable(lexicon: Any) -> Any:
-    """The lexicon without the names nobody says: labels with digits ("printer1"), which the user calls
-    by their class."""
+    """The lexicon without the names a recogniser cannot hear: labels written with digits ("printer1",
+    "printer 1"); the knowledge base gives each such label a spoken name too ("printer one")."""
+    from knowbot.language.lexicon import is_speakable
+
     lx = copy.copy(lexicon)
-    lx.entries = {t: e for t, e in lexicon.entries.items() if all(w.isalpha() or "'" in w or "-" in w for w in t)}
+    lx.entries = {t: e for t, e in lexicon.entries.items() if is_speakable(t)}
     return lx

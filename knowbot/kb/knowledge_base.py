@@ -414,6 +414,11 @@ class KnowledgeBase:
         """An instance signature: label, concept, x, y, theta, centroid, cells, props, area."""
         return self._call("instance", label=_label(label))
 
+    def label_names(self, label: str) -> list[str]:
+        """The names an instance is called by: its label's words ("lab1", "lab 1" and, spoken,
+        "lab one") and the words it was memorised with. \raises KnowbotError for an unknown label."""
+        return self._call("label_names", label=_label(label))
+
     def instances(self, concept: str | None = None) -> list[dict[str, Any]]:
         """Every instance, or those of a concept and its descendants."""
         return self._call("instances", concept=None if concept is None else self.resolve_concept(concept))

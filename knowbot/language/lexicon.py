@@ -112,6 +112,19 @@ class Lexicon:
                       if (want is None or e.classes & want) and (plurals or t not in self.plural_forms))
 
 
+    def spoken_names(self, label: str) -> list[str]:
+        """The names of instance ``label`` a recogniser can hear (letters only: "lab one", not "lab1"
+        or "lab 1"), plurals left out; the knowledge base spells a label's number
+        (``number_words`` in prolog/world_knowledge.pl)."""
+        return sorted(" ".join(t) for t, e in self.entries.items()
+                      if label in e.labels and t not in self.plural_forms and is_speakable(t))
+
+
+def is_speakable(tokens: Iterable[str]) -> bool:
+    """Whether a name can be in a speech grammar: every word letters (with ' or -), no digits."""
+    return all(w.isalpha() or (("'" in w or "-" in w) and not any(c.isdigit() for c in w)) for w in tokens)
+
+
 def _plural(w: str) -> str:
     if w.endswith(("s", "x", "z", "ch", "sh")):
         return w + "es"

@@ -136,6 +136,13 @@ class Tour:
                                       note, heard, conf))
         return r
 
+    def spoken(self, label: str) -> str:
+        """What the user calls instance ``label`` ("office one" for office1, "meeting room" for
+        meeting_room): a name the robot can hear as well as read."""
+        plain = label.replace("_", " ")
+        names = self.agent.parser.lexicon.spoken_names(label)
+        return plain if plain in names or not names else names[0]
+
     def walk(self, label: str, *, follow: bool = True) -> None:
         """The user walks to stand in front of an object, the robot following them."""
         if follow:
@@ -259,7 +266,7 @@ def run_tour(world: Any = "office", *, seed: int = 0, out: str | Path | None = N
                 tour.say("any", "the closest one")
                 tour.say(f"go to the {w}", "again")
                 room = next((i["area"] for i in learned[rep] if i["area"]), None)
-                tour.say(f"the one in the {room.replace('_', ' ')}" if room else "any",
+                tour.say(f"the one in the {tour.spoken(room)}" if room else "any",
                          "a clarification with a spatial relation")
         elif kind == "identify":
             tour.walk(step[1])
@@ -349,7 +356,7 @@ def _choose(tour: Tour) -> list[tuple]:
     # go to rooms, then objects with relations and a clarification
     rooms = [r.label for r in sim.world.rooms][:3]
     for r in rooms:
-        steps.append(("say", f"go to the {r.replace('_', ' ')}", "a room"))
+        steps.append(("say", f"go to the {tour.spoken(r)}", "a room"))
     steps.append(("clarify",))
     steps.append(("say", "go to the sofa" if "Sofa" not in by_concept else "go to the fire extinguisher",
                   "an object it does not know"))

@@ -149,6 +149,19 @@ def test_forget_and_update(kb, built_two_rooms):
     assert kb.ground("the table").status == "NONE"
 
 
+def test_a_label_with_a_number_is_also_said_in_words(kb0):
+    """A recogniser hears letters only: "office12" is also "office twelve", and grounds to it."""
+    for label, spoken in (("office12", "office twelve"), ("desk07", "desk zero seven"), ("lab105", "lab one hundred five"),
+                          ("room1234", "room one two three four"), ("shelf40", "shelf forty"), ("cup3", "cup three")):
+        kb0.add_instance(label, "Table", x=10.0, y=float(len(label)))
+        assert spoken in kb0.label_names(label)
+        assert kb0.ground(f"the {spoken}").entities == [label]
+    assert kb0.label_names("table1") == ["table 1", "table one", "table1"]
+    assert kb0.label_names("kitchen") == ["kitchen"]
+    with pytest.raises(KnowbotError, match="no instance labelled nowhere1"):
+        kb0.label_names("nowhere1")
+
+
 def test_save_and_load_round_trip(kb, built_two_rooms, tmp_path):
     t, _, _ = built_two_rooms
     kb.memorize("socket", x=t.office[0], y=t.office[1] - 1.5, theta=1.0, colour="white", props={"voltage": 230},

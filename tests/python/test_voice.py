@@ -70,11 +70,13 @@ def test_the_grammar_follows_the_context_and_the_lexicon(voiced):
     assert agent.hear("this is the plant")[-1] == "I have memorized a plant."
     assert voiced.grammar_sets() == ["command"]
     assert voiced._activate() != g0  # the label joined the lexicon: the command grammar is built again
-    # a word the robot learns is in the next grammar (a label with digits is not: nobody says "plant1")
+    # a word the robot learns is in the next grammar; a label with digits is, spelled ("plant one")
     agent.parser.learn("ficus", concept="Plant")
     g3 = voiced._activate()
     assert voiced.recognizer.accepts("go to the ficus", g3) and not voiced.recognizer.accepts("go to the ficus", g0)
     assert "plant1" not in voiced.recognizer.grammar(g3)
+    assert voiced.recognizer.accepts("go to the plant one", g3) and not voiced.recognizer.accepts("go to the plant one", g0)
+    assert agent.parser.parse("go to the plant one")[0].elements[0].text == "to the plant one"
 
 
 def test_silence_leaves_the_robot_doing_what_it_did(voiced):
