@@ -9,7 +9,7 @@ int16 samples before ``Recognizer.recognize`` sees them:
 
 * unadapted: pocketsphinx's US English model;
 * adapted: the model MAP-adapted to the voice on the enrollment prompts (clean for the clean rows,
-  clean + 10 dB copies for the noisy rows, as table-3.5), the enrollment audio denoised by the same method.
+  clean + one 10 dB copy for the noisy rows, as table-3.5 had it then), the enrollment audio denoised by the same method.
 
     .venv/bin/python tools/denoise_dev.py                  # none, wiener, noisereduce-0.8: all 52 dev commands
     .venv/bin/python tools/denoise_dev.py --methods none wiener --seeds 1 2 --noisy-only
@@ -186,7 +186,7 @@ def adapted_model(method: str, voice: str, noise_db: float | None, models: Path,
     if (out / MANIFEST).is_file() and not rebuild:
         return out
     fn = METHODS[method]
-    recs = [(fn(x), t) for x, t in enrollment_recordings(voice, None, noise_db)]
+    recs = [(fn(x), t) for x, t in enrollment_recordings(voice, None, noise_db, copies=1)]  # as measured
     adapt(recs, out, voice=voice, overwrite=True, progress=False)
     return out
 

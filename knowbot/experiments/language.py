@@ -221,18 +221,20 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
             if adapted and missing:
                 notes.append("speaker-adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
             elif adapted:
-                from knowbot.experiments.speech import enrolled_model
+                from knowbot.experiments.speech import NOISE_COPIES, enrolled_model
 
                 where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
                 for voice in ("en-us", "en-gb"):
                     conditions.append((voice, None, enrolled_model(voice, where / voice,
                                                                    progress=f"enrollment {voice}")))
                 for voice in ("en-us", "en-gb"):
-                    conditions.append((voice, 10, enrolled_model(voice, where / f"{voice}-10dB", noise_db=10,
-                                                                 progress=f"enrollment {voice}, clean + 10 dB")))
+                    conditions.append((voice, 10, enrolled_model(
+                        voice, where / f"{voice}-10dB", noise_db=10,
+                        progress=f"enrollment {voice}, clean + {NOISE_COPIES} x 10 dB")))
                 notes.append("adapted: pocketsphinx's model MAP-adapted to the voice (knowbot.language.adapt) on the 150 "
                              "enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus command), read "
-                             "clean for the clean rows, clean and at 10 dB SNR (other noise seeds) for the noisy rows")
+                             "clean for the clean rows; for the noisy rows each reading also heard with "
+                             f"{NOISE_COPIES} draws of noise at 10 dB SNR (other seeds than the tests')")
             with tmp:
                 for voice, noise, model in conditions:
                     rec = Recognizer(grammars, **({"model": model} if model is not None else {}))

@@ -182,31 +182,44 @@ def speech_run(utterances: Sequence[str], jsgf: str, voices: Sequence[str] = VOI
 ENROLL_NOISE_SEED = 7_770_000
 """Seeds the noise of enrollment copies (:func:`enrolled_model`), apart from the test utterances'."""
 
+NOISE_COPIES = 6
+"""Noisy copies of each enrollment prompt when a model is adapted for noise (``noise_db``): the prompts
+are read once, and each reading is heard with this many draws of the noise. On the development commands
+at 10 dB (``tools/noise_enrollment_dev.py``), word error rate en-us / en-gb with one copy 0.172 / 0.168,
+three 0.115 / 0.148, six 0.090 / 0.152; making the model takes 2 min with six against 40 s with one.
+On table-3.5's 10 dB rows one copy gave 0.155 / 0.163, six 0.106 / 0.110."""
+
 
 def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
-                          noise_db: float | None = None) -> Iterator[tuple[np.ndarray, str]]:
+                          noise_db: float | None = None, *,
+                          copies: int = NOISE_COPIES) -> Iterator[tuple[np.ndarray, str]]:
     """A synthetic speaker reading the enrollment prompts (:func:`knowbot.language.adapt.enrollment_prompts`
     by default, none of them a corpus command or a rejection sentence): (samples, text) pairs, each
     prompt spoken by espeak-ng's ``voice`` and padded as every test utterance is; with ``noise_db``
-    each prompt is followed by a copy with white noise at that SNR (noise seeds apart from the tests')."""
+    each prompt is followed by ``copies`` copies with white noise at that SNR, each its own draw
+    (noise seeds apart from the tests')."""
     from knowbot.language.adapt import enrollment_prompts
 
+    if noise_db is not None and (not isinstance(copies, int) or isinstance(copies, bool) or copies < 1):
+        raise KnowbotError(f"noisy copies must be a whole number of at least 1, not {copies!r}", field="copies")
     texts = list(prompts) if prompts is not None else enrollment_prompts()
     for i, t in enumerate(texts):
         x = _utterance_audio(t, voice)
         yield x, t
         if noise_db is not None:
-            yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i), t
+            for k in range(copies):
+                yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i + 1000 * k), t
 
 
 def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,
-                   prompts: Sequence[str] | None = None, progress: bool | str = True) -> Path:
+                   prompts: Sequence[str] | None = None, copies: int = NOISE_COPIES,
+                   progress: bool | str = True) -> Path:
     """An acoustic model adapted (MAP) to espeak-ng's ``voice`` on :func:`enrollment_recordings`,
     written to ``out_dir`` (replaced). Returns the directory, for ``Recognizer(model=...)``."""
     from knowbot.language.adapt import adapt
 
-    adapt(list(enrollment_recordings(voice, prompts, noise_db)), out_dir, voice=voice, overwrite=True,
-          progress=progress)
+    adapt(list(enrollment_recordings(voice, prompts, noise_db, copies=copies)), out_dir, voice=voice,
+          overwrite=True, progress=progress)
     return Path(out_dir)
 
 
@@ -330,7 +343,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
     """The held-out sentences of ``speech_rejection.yaml`` on its sample grammar (clean and 10 dB) and
     on the language package's command grammar (clean), with pocketsphinx's model and, with ``adapted``,
     with each voice's speaker-adapted model (:func:`enrolled_model`: the enrollment prompts read clean,
-    for clean speech; clean and at 10 dB, for noisy speech)."""
+    for clean speech; clean plus ``NOISE_COPIES`` copies at 10 dB, for noisy speech)."""
     import tempfile
 
     from knowbot.language.adapt import tools_missing
@@ -363,13 +376,14 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
     elif adapted:
         where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
         clean = {v: enrolled_model(v, where / v, progress=f"enrollment {v}") for v in VOICES}
-        noisy = {v: enrolled_model(v, where / f"{v}-10dB", noise_db=10, progress=f"enrollment {v}, clean + 10 dB")
+        noisy = {v: enrolled_model(v, where / f"{v}-10dB", noise_db=10, progress=f"enrollment {v}, clean + {NOISE_COPIES} x 10 dB")
                  for v in VOICES}
         models.append(("adapted", {**{(v, None): {"model": clean[v]} for v in VOICES},
                                    **{(v, 10): {"model": noisy[v]} for v in VOICES}}))
         notes.append("adapted: MAP adaptation of pocketsphinx's model to each voice on the 150 enrollment prompts "
-                     "(knowbot/language/data/enrollment.txt), read clean for the clean rows, clean and at 10 dB "
-                     "(other noise seeds) for the noisy rows; the margin is the adapted models' "
+                     "(knowbot/language/data/enrollment.txt), read clean for the clean rows; for the noisy rows each "
+                     f"reading also heard with {NOISE_COPIES} draws of noise at 10 dB (other seeds than the tests'); "
+                     "the margin is the adapted models' "
                      "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET)")
     t_cpu = {"sample": 0.0, "command": 0.0}
     t_audio = {"sample": 0.0, "command": 0.0}

@@ -65,15 +65,15 @@ class Lexicon:
 
     def add(self, words: str | Iterable[str], *, concept: str | None = None, label: str | None = None,
             classes: Iterable[str] = (), proper: bool = False) -> None:
-        """Adds a name (and its plural): of a concept, or of an instance label; ``proper``: a proper
-        name (a person's name: no plural, no determiner)."""
+        """Adds a name: of a concept (and its plural), or of an instance label (one thing: no plural);
+        ``proper``: a proper name (a person's name: no plural, no determiner)."""
         toks = tuple(words.lower().split()) if isinstance(words, str) else tuple(words)
         if not toks:
             return
         forms = {toks}
         if proper:
             self.proper.add(toks)
-        elif not toks[-1].endswith("s"):
+        elif not toks[-1].endswith("s") and not label:
             plural = toks[:-1] + (_plural(toks[-1]),)
             forms.add(plural)
             if plural not in self.entries:

@@ -67,7 +67,9 @@ def register(sub: Any, parser_class: type) -> None:
     ad.add_argument("--prompts", metavar="FILE",
                     help="the prompts, one sentence a line (default: the 150 enrollment prompts)")
     ad.add_argument("--noise-db", type=float, metavar="SNR",
-                    help="with --voice: also adapt on a copy of every prompt with white noise at this SNR (dB)")
+                    help="with --voice: also adapt on noisy copies of every prompt, white noise at this SNR (dB)")
+    ad.add_argument("--noise-copies", type=int, metavar="N",
+                    help="with --noise-db: noisy copies of every prompt, each its own noise (default 6)")
     ad.add_argument("--write-texts", metavar="RDIR",
                     help="with --prompts-list: write RDIR/NNN.txt for every prompt, to record NNN.wav next to it")
     ad.add_argument("--overwrite", action="store_true", help="replace an adaptation already in DIR")
@@ -195,7 +197,7 @@ def _adapt(args: argparse.Namespace) -> int:
 
     if args.prompts_list:
         for opt, given in (("-o", args.out), ("--noise-db", args.noise_db is not None),
-                           ("--overwrite", args.overwrite)):
+                           ("--noise-copies", args.noise_copies is not None), ("--overwrite", args.overwrite)):
             if given:
                 raise KnowbotError(f"{opt} is not for --prompts-list", field=opt)
         return _prompts_list(enrollment_prompts(args.prompts), args)
@@ -207,13 +209,17 @@ def _adapt(args: argparse.Namespace) -> int:
     if not args.out:
         raise KnowbotError("give the model directory to write: -o DIR", field="--out")
     if args.recordings is not None:
-        for opt, given in (("--prompts", args.prompts), ("--noise-db", args.noise_db)):
+        for opt, given in (("--prompts", args.prompts), ("--noise-db", args.noise_db),
+                           ("--noise-copies", args.noise_copies)):
             if given is not None:
                 raise KnowbotError(f"{opt} is for --voice (a synthetic speaker), not --recordings", field=opt)
         recordings, names = _recorded(Path(args.recordings))
         voice = "en-us"
     else:
-        recordings, names = _synthetic(enrollment_prompts(args.prompts), args.voice, args.noise_db)
+        if args.noise_copies is not None and args.noise_db is None:
+            raise KnowbotError("--noise-copies goes with --noise-db", field="--noise-copies")
+        recordings, names = _synthetic(enrollment_prompts(args.prompts), args.voice, args.noise_db,
+                                       args.noise_copies)
         voice = args.voice
     model = _run_adapt(recordings, names, args, voice)
 
@@ -302,28 +308,35 @@ def _recorded(rdir: Path) -> tuple[list[tuple[Path, str]], list[str]]:
     return pairs, [wavs[stem].name for stem in sorted(wavs)]
 
 
-def _synthetic(prompts: list[str], voice: str, noise_db: float | None) -> tuple[Iterator[tuple[Any, str]], list[str]]:
+def _synthetic(prompts: list[str], voice: str, noise_db: float | None,
+               copies: int | None = None) -> tuple[Iterator[tuple[Any, str]], list[str]]:
     """A synthetic speaker's recordings: every prompt spoken by espeak-ng (with 0.25 s of silence either
-    side, as the experiments' test utterances), and with ``noise_db`` a noisy copy after each; made as
+    side, as the experiments' test utterances), and with ``noise_db`` ``copies`` noisy copies after each
+    (:data:`knowbot.experiments.speech.NOISE_COPIES` by default); made as
     :func:`knowbot.language.adapt.adapt` reads them (after it has checked its other arguments)."""
+    from knowbot.experiments.speech import NOISE_COPIES
     from knowbot.language.speech import espeak_available
 
     if not espeak_available():
         raise KnowbotError("a synthetic speaker needs espeak-ng (apt-get install espeak-ng)", field="--voice")
     if noise_db is not None and not -30 <= noise_db <= 60:
         raise KnowbotError(f"--noise-db must be -30..60 dB, not {noise_db:g}", field="--noise-db")
+    copies = NOISE_COPIES if copies is None else copies
+    if not 1 <= copies <= 20:
+        raise KnowbotError(f"--noise-copies must be 1..20, not {copies}", field="--noise-copies")
     names = []
     for i in range(len(prompts)):
         names.append(f"prompt {i + 1} ({voice})")
         if noise_db is not None:
-            names.append(f"prompt {i + 1} ({voice}, {noise_db:g} dB)")
+            names += [f"prompt {i + 1} ({voice}, {noise_db:g} dB" + (f", copy {k + 1})" if copies > 1 else ")")
+                      for k in range(copies)]
 
     def recordings() -> Iterator[tuple[Any, str]]:
         from knowbot.experiments.speech import enrollment_recordings
         from knowbot.progress import Progress
 
         prog = Progress(f"synthesise {voice}", total=len(names))
-        for x, text in enrollment_recordings(voice, prompts, noise_db):
+        for x, text in enrollment_recordings(voice, prompts, noise_db, copies=copies):
             yield x, text
             prog.step(text)
     return recordings(), names

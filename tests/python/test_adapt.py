@@ -387,11 +387,16 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     prompts = tmp_path / "prompts.txt"
     prompts.write_text("\n".join(PROMPTS[80:95]) + "\n")
     out = tmp_path / "en-us"
+    for bad, problem in ((["--noise-copies", "2"], "--noise-copies goes with --noise-db"),
+                         (["--noise-db", "10", "--noise-copies", "0"], "--noise-copies must be 1..20, not 0")):
+        assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts), *bad]) == 2
+        assert problem in capsys.readouterr().err
+    assert not out.exists()
     assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts), "--noise-db", "10",
-                 "--json"]) == 0
+                 "--noise-copies", "2", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert doc == load_adapted(out).to_dict()
-    assert (doc["method"], doc["utterances"], doc["aligned"]) == ("map", 30, 30)  # 15 clean, 15 at 10 dB
+    assert (doc["method"], doc["utterances"], doc["aligned"]) == ("map", 45, 45)  # 15 clean, 2 x 15 at 10 dB
     assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts)]) == 2
     assert "already exists" in capsys.readouterr().err
     grammar, wav = tmp_path / "nav.jsgf", tmp_path / "cmd.wav"
@@ -402,3 +407,21 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     assert (doc["text"], doc["rejected"]) == ("bring the book to the office", False)
     assert main(["listen", str(wav), "--model", str(tmp_path / "none"), "--jsgf", str(grammar)]) == 2
     assert "no such acoustic model or adaptation directory" in capsys.readouterr().err
+
+
+@needs_espeak
+def test_noisy_enrollment_hears_each_reading_with_several_noises():
+    from knowbot.experiments.speech import NOISE_COPIES, enrollment_recordings, speech_level
+
+    texts = PROMPTS[:2]
+    assert [t for _, t in enrollment_recordings("en-us", texts)] == texts
+    got = list(enrollment_recordings("en-us", texts, 10, copies=3))
+    assert [t for _, t in got] == [texts[0]] * 4 + [texts[1]] * 4
+    clean, noisy = got[0][0], [x for x, _ in got[1:4]]
+    for x in noisy:  # the same reading at 10 dB, each copy its own draw of the noise
+        n = x.astype(float) - clean
+        assert 9.0 < 10 * np.log10(speech_level(clean) / np.mean(n ** 2)) < 11.0
+    assert not np.array_equal(noisy[0], noisy[1]) and not np.array_equal(noisy[1], noisy[2])
+    assert len(list(enrollment_recordings("en-us", texts[:1], 10))) == 1 + NOISE_COPIES
+    with pytest.raises(KnowbotError, match="noisy copies must be a whole number of at least 1, not 0"):
+        list(enrollment_recordings("en-us", texts, 10, copies=0))

@@ -1,0 +1,69 @@
+"""How many noisy copies of each enrollment prompt should a model adapted for noise hear?
+
+Word error rate, exact sentences and rejections on the corpus's development commands (offsets 2 and 7 of
+every 10 of knowbot/language/data/commands.yaml; table-3.5 speaks offsets 0 of every 5), espeak-ng voices
+en-us and en-gb, with white noise at 10 dB SNR (noise seeds of their own, apart from the enrollment's and
+table-3.5's), on table-3.5's contextual grammars (the corpus's names), each voice recognised with its model
+MAP-adapted on the 150 enrollment prompts read clean plus N noisy copies of each
+(:func:`knowbot.experiments.speech.enrolled_model` with ``copies=N``). The figures in the docstring of
+``NOISE_COPIES`` in knowbot/experiments/speech.py come from it.
+
+    .venv/bin/python tools/noise_enrollment_dev.py [--copies 1 3 6] [--voices en-us en-gb] [--models DIR]
+
+Models are kept in ``--models`` (default /tmp/knowbot-noise-enrollment) and made again with ``--rebuild``.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from knowbot.experiments.language import corpus_lexicon, load_corpus
+from knowbot.experiments.speech import _utterance_audio, add_noise, enrolled_model, wer
+from knowbot.language.grammar import active_grammars
+from knowbot.language.jsgf import to_jsgf
+from knowbot.language.parse import tokenize
+from knowbot.language.speech import Recognizer
+
+TEST_NOISE_SEED = 55_555
+"""Seeds the dev utterances' noise (utterance i: this + i), apart from the enrollment copies' and the tests'."""
+
+
+def main() -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--copies", type=int, nargs="+", default=[1, 3, 6])
+    ap.add_argument("--voices", nargs="+", default=["en-us", "en-gb"])
+    ap.add_argument("--snr", type=float, default=10.0)
+    ap.add_argument("--models", type=Path, default=Path("/tmp/knowbot-noise-enrollment"))
+    ap.add_argument("--rebuild", action="store_true")
+    args = ap.parse_args()
+    commands = load_corpus()
+    lexicon = corpus_lexicon(commands)
+    dev = [c for i, c in enumerate(commands) if i % 10 in (2, 7)]
+    grammars = {ctx: to_jsgf(lexicon, active_grammars([ctx] if ctx != "command" else []), name=ctx)
+                for ctx in sorted({c["context"] for c in dev})}
+    refs = [" ".join(tokenize(c["text"])) for c in dev]
+    print(f"{len(dev)} dev commands, white noise at {args.snr:g} dB SNR; WER, exact sentences, rejected")
+    for v in args.voices:
+        tests = [add_noise(_utterance_audio(c["text"], v), args.snr, seed=TEST_NOISE_SEED + i) for i, c in enumerate(dev)]
+        for n in args.copies:
+            d = args.models / f"{v}-{args.snr:g}dB-x{n}"
+            t0 = time.perf_counter()
+            if args.rebuild or not (d / "knowbot-adaptation.json").exists():
+                enrolled_model(v, d, noise_db=args.snr, copies=n, progress=False)
+            made = time.perf_counter() - t0
+            rec = Recognizer(dict(grammars), model=d)
+            hyps, rejected = [], 0
+            for c, x in zip(dev, tests):
+                rec.activate(c["context"])
+                r = rec.recognize(x)
+                hyps.append(r.text)
+                rejected += r.rejected
+            exact = sum(a == b for a, b in zip(refs, hyps))
+            print(f"{v}  {n} noisy cop{'y' if n == 1 else 'ies'}:  WER {wer(refs, hyps):.3f}  exact {exact}/{len(dev)}"
+                  f"  rejected {rejected}  (model made in {made:.0f} s)", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
