@@ -23,9 +23,19 @@ DETERMINERS = ("the", "a", "an", "my", "this", "that")
 NOT_SPOKEN = ("these", "those")
 """Pronouns of the text parser left out of the speech grammar's noun phrases: plural, as the grammar's
 names are singular (on espeak-ng speech they took the place of "this")."""
-ATTACH = ("of", "near", "next to", "close to", "in", "on", "at", "behind", "in front of", "on the left of",
+ATTACH = ("near", "next to", "close to", "in", "on", "at", "behind", "in front of", "on the left of",
           "on the right of", "to the left of", "to the right of", "beside", "under", "far from",
           "nearest to", "closest to")
+"""Prepositions of the phrase attached at the end of an utterance ("the socket near the door"). Not
+"of": the attached phrase follows any rule, so "of" let noisy speech turn "navigate to the living room"
+into "navigate of the living room"."""
+NOT_ALONE = ("this", "that", "it")
+"""Pronouns a rule without a lexical unit does not take on their own: the answer "a plant" is a noun
+phrase, "this" alone says nothing (in noise "this is the microwave" was heard as "this | in the
+microwave", the pronoun and an attached phrase)."""
+PREPOSITION_VERBS = ("look", "look around", "search around")
+"""Lexical units whose object needs its preposition ("look for the keys", never "look the keys"), where
+the rule's other units take it without ("find the keys")."""
 POLITE = ("please", "robot", "could you", "can you", "would you", "could you please", "can you please",
           "robot please", "please robot")
 
@@ -57,43 +67,61 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
     # common nouns take a determiner ("go to the kitchen", never "go to kitchen"); names and pronouns
     # take none: an optional determiner everywhere let "the" vanish or turn into an adjective
     nouns, names = {}, {}
+    alone: dict[str, str] = {}
     for c in (AREA, OBJECT, STRUCTURE, PERSON):
         bare = [p for p in lexicon.phrases([c], plurals=False)
                 if tuple(p.split()) in lexicon.proper or p in PRONOUNS]
         nouns[c] = _alt(set(lexicon.phrases([c], plurals=False)) - set(bare), known)
-        names[c] = _alt(set(bare) | {p for p, cl in PRONOUNS.items() if c in cl and p not in NOT_SPOKEN}, known)
+        spoken = set(bare) | {p for p, cl in PRONOUNS.items() if c in cl and p not in NOT_SPOKEN}
+        names[c] = _alt(spoken, known)
+        alone[c] = _alt(spoken - set(NOT_ALONE), known)
     for c in nouns:
         lines.append(f"<noun_{c.lower()}> = {nouns[c]};")
         if names[c] != "<VOID>":
             lines.append(f"<name_{c.lower()}> = {names[c]};")
+        if alone[c] != "<VOID>":
+            lines.append(f"<alone_{c.lower()}> = {alone[c]};")
     lines.append(f"<det> = {_alt(DETERMINERS, known)};")
     lines.append(f"<adj> = {_alt(sorted(set(COLOURS) | {'big', 'small', 'large', 'little', 'tall', 'nearest', 'closest'}), known)};")
     all_classes = (AREA, OBJECT, STRUCTURE, PERSON)
     lines.append(f"<attach> = {_alt(ATTACH, known)} {_np_body(all_classes, names)};")
-    used_np: set[tuple[str, ...]] = set()
+    used_np: set[tuple[tuple[str, ...], bool]] = set()
     bodies = []
-    for k, rule in enumerate(rules):
-        parts = [_alt((lu for lu in rule.lus if lu), known)] if any(rule.lus) else []
+    variants = []
+    for rule in rules:
+        lus = [lu for lu in rule.lus if lu]
+        strict = [lu for lu in lus if lu in PREPOSITION_VERBS]
+        if strict and len(strict) < len(lus) and any(r.kind == "np|pp" for r in rule.roles):
+            variants += [(rule, [lu for lu in lus if lu not in strict], False), (rule, strict, True)]
+        else:
+            variants.append((rule, lus, bool(strict)))
+    for k, (rule, lus, needs_prep) in enumerate(variants):
+        parts = [_alt(lus, known)] if lus else []
+        # a rule without a lexical unit (the answer "a plant", "the one near the door") takes no NOT_ALONE
+        pronouns = bool(lus) or rule.copula
         # one needed role is required; with several ("Goal" or "Beneficiary") any one will do, so none is
         needed = next((r for r in rule.roles if r.name in rule.needs and r.kind != "agent"), None) \
             if len(rule.needs) == 1 else None
         start_roles = [r for r in rule.roles if r.kind != "agent"]
         if rule.copula and start_roles:
             subj = start_roles[0]
-            used_np.add(_classes(subj))
+            used_np.add((_classes(subj), True))
             parts = [f"(<np_{'_'.join(c.lower() for c in _classes(subj))}> | this | it)"] + parts
             start_roles = start_roles[1:]
         if any(r.kind == "adv" for r in start_roles):  # "walk slowly to the kitchen" and "walk to the kitchen slowly"
             parts.append(f"[{_alt(MANNER_WORDS, known)}]")
         for role in start_roles:
-            item = _role(role, used_np, known)
+            item = _role(role, used_np, known, pronouns=pronouns, needs_prep=needs_prep)
             parts.append(item if role is needed else f"[{item}]")
         rname = f"r{k}_{rule.frame.lower()}"
         lines.append(f"<{rname}> = {' '.join(parts) if parts else '<VOID>'};")
         bodies.append(f"<{rname}>")
-    for cls in sorted(used_np):
+    for cls, with_pronouns in sorted(used_np):
         key = "_".join(c.lower() for c in cls)
-        lines.append(f"<np_{key}> = {_np_body(cls, names)};")
+        if with_pronouns:
+            lines.append(f"<np_{key}> = {_np_body(cls, names)};")
+        else:
+            lines.append(f"<npalone_{key}> = {_np_body(cls, alone, 'alone')};")
     lines.append(f"<polite> = {_alt(POLITE, known)};")
     # pocketsphinx expands every rule reference: one attached phrase at the end of the utterance keeps
     # the grammar's network small ("go to the socket | near the emergency door")
@@ -101,24 +129,28 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
     return "\n".join(lines) + "\n"
 
 
-def _np_body(classes: Iterable[str], names: dict[str, str]) -> str:
-    """A noun phrase of these classes: a determiner, an optional adjective and a common noun, or a name."""
+def _np_body(classes: Iterable[str], names: dict[str, str], rule: str = "name") -> str:
+    """A noun phrase of these classes: a determiner, an optional adjective and a common noun, or a name
+    (``rule``: ``name``, names and pronouns; ``alone``, without :data:`NOT_ALONE`)."""
     cls = tuple(classes)
     common = "<det> [<adj>] (" + " | ".join(f"<noun_{c.lower()}>" for c in cls) + ")"
-    proper = [f"<name_{c.lower()}>" for c in cls if names.get(c, "<VOID>") != "<VOID>"]
+    proper = [f"<{rule}_{c.lower()}>" for c in cls if names.get(c, "<VOID>") != "<VOID>"]
     return f"(({common}) | " + " | ".join(proper) + ")" if proper else f"({common})"
 
 
-def _role(role: Role, used_np: set, known: set[str] | None) -> str:
+def _role(role: Role, used_np: set, known: set[str] | None, *, pronouns: bool = True,
+          needs_prep: bool = False) -> str:
+    """A role's words: ``pronouns``: its noun phrase may be a pronoun; ``needs_prep``: an ``np|pp``
+    role takes its preposition (after :data:`PREPOSITION_VERBS`)."""
     if role.kind in ("adv", "part"):
         return _alt(role.words, known)
     cls = _classes(role)
-    used_np.add(cls)
-    np = f"<np_{'_'.join(c.lower() for c in cls)}>"
+    used_np.add((cls, pronouns))
+    np = f"<{'np' if pronouns else 'npalone'}_{'_'.join(c.lower() for c in cls)}>"
     if role.kind == "np":
         return np if role.name not in ("Beneficiary", "Recipient") else f"(me | us | him | her | {np})"
     preps = _alt(role.preps, known)
-    if role.kind == "np|pp":
+    if role.kind == "np|pp" and not needs_prep:
         return f"([{preps}] {np})"
     return f"({preps} {np})"
 

@@ -233,3 +233,22 @@ def test_jsgf_rule_needing_one_of_several_roles():
     accepts = _accepts(command_grammar(_small_lexicon(), grammars=("command",)))
     for s in ("take the cup to the kitchen", "take luca the cup", "take the cup", "remember this"):
         assert accepts(s), s
+
+
+def test_jsgf_takes_no_sentence_noise_makes_of_a_command():
+    # in noise the search heard short words as others the grammar allowed: "navigate of the kitchen"
+    # (an attached "of" phrase after a Motion with no Goal), "look the cup" ("look" without its "for"),
+    # "this in the kitchen" (a bare pronoun as the answer to "what is this?", then an attached phrase)
+    command = _accepts(command_grammar(_small_lexicon(), grammars=("command",)))
+    categorize = _accepts(command_grammar(_small_lexicon(), grammars=("command", "categorize")))
+    which = _accepts(command_grammar(_small_lexicon(), grammars=("command", "which_place")))
+    for s in ("go to the kitchen", "go to the cup in the kitchen", "look for the cup", "look for the cup in the kitchen",
+              "find the cup", "search the kitchen for the cup", "look at the door", "go to the cup near the door"):
+        assert command(s), s
+    for s in ("go of the kitchen", "go to the cup of the kitchen", "look the cup", "look the cup in the kitchen"):
+        assert not command(s), s
+    for s in ("this is the cup", "it is a cup", "a cup", "the cup", "luca", "the cup in the kitchen"):
+        assert categorize(s), s
+    for s in ("this", "it", "this in the kitchen", "it in the kitchen"):
+        assert not categorize(s), s
+    assert which("the one near the door") and which("the one in the kitchen")
