@@ -171,6 +171,9 @@ label_variant(Ts, Ts).
 label_variant(Ts, Vs) :- append(Front, [Last], Ts), split_digits(Last, W, D), append(Front, [W, D], Vs).
 label_variant(Ts, Vs) :-
     append(Front, [Last], Ts), split_digits(Last, W, D), number_words(D, Ns), append(Front, [W|Ns], Vs).
+label_variant(Ts, Vs) :-                % "office_12": "office twelve"
+    append(Front, [Last], Ts), Front \== [], atom_codes(Last, Cs), Cs \== [],
+    forall(member(C, Cs), code_type(C, digit)), number_words(Last, Ns), append(Front, Ns, Vs).
 
 %!  number_words(+Digits:atom, -Words:list(atom)) is det.
 %   How a number in a label is said: 0-999 as a number ("twenty one", "one hundred five"), with a

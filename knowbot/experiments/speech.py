@@ -203,12 +203,13 @@ def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
     if noise_db is not None and (not isinstance(copies, int) or isinstance(copies, bool) or copies < 1):
         raise KnowbotError(f"noisy copies must be a whole number of at least 1, not {copies!r}", field="copies")
     texts = list(prompts) if prompts is not None else enrollment_prompts()
+    stride = max(1000, len(texts))  # copy k of prompt i: its own seed
     for i, t in enumerate(texts):
         x = _utterance_audio(t, voice)
         yield x, t
         if noise_db is not None:
             for k in range(copies):
-                yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i + 1000 * k), t
+                yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i + stride * k), t
 
 
 def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,

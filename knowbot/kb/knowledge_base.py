@@ -416,7 +416,7 @@ class KnowledgeBase:
 
     def label_names(self, label: str) -> list[str]:
         """The names an instance is called by: its label's words ("lab1", "lab 1" and, spoken,
-        "lab one") and the words it was memorised with. \raises KnowbotError for an unknown label."""
+        "lab one") and the words it was memorised with. \\raises KnowbotError for an unknown label."""
         return self._call("label_names", label=_label(label))
 
     def instances(self, concept: str | None = None) -> list[dict[str, Any]]:

@@ -33,9 +33,10 @@ NOT_ALONE = ("this", "that", "it")
 """Pronouns a rule without a lexical unit does not take on their own: the answer "a plant" is a noun
 phrase, "this" alone says nothing (in noise "this is the microwave" was heard as "this | in the
 microwave", the pronoun and an attached phrase)."""
-PREPOSITION_VERBS = ("look", "look around", "search around")
-"""Lexical units whose object needs its preposition ("look for the keys", never "look the keys"), where
-the rule's other units take it without ("find the keys")."""
+PREPOSITION_VERBS = ("look",)
+"""Lexical units that take no bare noun phrase: their object needs its preposition ("look for the keys",
+"look at the door", never "look the keys"; "look here" and "look there" still), where the rule's other
+units take it without ("find the keys", "watch the door")."""
 POLITE = ("please", "robot", "could you", "can you", "would you", "could you please", "can you please",
           "robot please", "please robot")
 
@@ -110,6 +111,8 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
             start_roles = start_roles[1:]
         if any(r.kind == "adv" for r in start_roles):  # "walk slowly to the kitchen" and "walk to the kitchen slowly"
             parts.append(f"[{_alt(MANNER_WORDS, known)}]")
+        if needs_prep:  # no bare object either ("look the kitchen for the cup")
+            start_roles = [r for r in start_roles if r.kind != "np"]
         for role in start_roles:
             item = _role(role, used_np, known, pronouns=pronouns, needs_prep=needs_prep)
             parts.append(item if role is needed else f"[{item}]")
@@ -152,6 +155,8 @@ def _role(role: Role, used_np: set, known: set[str] | None, *, pronouns: bool = 
     preps = _alt(role.preps, known)
     if role.kind == "np|pp" and not needs_prep:
         return f"([{preps}] {np})"
+    if role.kind == "np|pp" and AREA in cls and _alt(("here", "there"), known) != "<VOID>":
+        return f"(({preps} {np}) | {_alt(('here', 'there'), known)})"  # "look here"
     return f"({preps} {np})"
 
 

@@ -28,7 +28,7 @@ class Lexicon:
     """Word sequences (tuples of lower-case tokens) to what they name; the longest match wins.
 
     Build it from a knowledge base (:meth:`from_kb`); :meth:`add` adds a word the robot learned.
-    Plurals of every name are entries too.
+    The plural of every concept's name is an entry too (an instance's label names one thing: no plural).
     """
 
     def __init__(self) -> None:
@@ -122,7 +122,8 @@ class Lexicon:
 
 def is_speakable(tokens: Iterable[str]) -> bool:
     """Whether a name can be in a speech grammar: every word letters (with ' or -), no digits."""
-    return all(w.isalpha() or (("'" in w or "-" in w) and not any(c.isdigit() for c in w)) for w in tokens)
+    toks = tuple(tokens)
+    return bool(toks) and all(any(c.isalpha() for c in w) and all(c.isalpha() or c in "'-" for c in w) for w in toks)
 
 
 def _plural(w: str) -> str:

@@ -156,6 +156,8 @@ def test_a_label_with_a_number_is_also_said_in_words(kb0):
         kb0.add_instance(label, "Table", x=10.0, y=float(len(label)))
         assert spoken in kb0.label_names(label)
         assert kb0.ground(f"the {spoken}").entities == [label]
+    kb0.add_instance("office_12", "Office", x=20.0, y=0.0)
+    assert kb0.label_names("office_12") == ["office 12", "office twelve"]
     assert kb0.label_names("table1") == ["table 1", "table one", "table1"]
     assert kb0.label_names("kitchen") == ["kitchen"]
     with pytest.raises(KnowbotError, match="no instance labelled nowhere1"):

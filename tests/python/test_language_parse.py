@@ -209,6 +209,18 @@ def _small_lexicon() -> Lexicon:
     return small
 
 
+def test_a_label_names_one_thing_and_speakable_names_are_letters():
+    from knowbot.language.lexicon import is_speakable
+
+    lx = _small_lexicon()
+    lx.add("plant1", label="plant1", concept="Plant", classes={"Object"})
+    lx.add("telly", label="tv1", concept="Television", classes={"Object"})
+    assert ("plant1s",) not in lx.entries and ("tellies",) not in lx.entries and ("cups",) in lx.entries
+    assert lx.spoken_names("plant1") == [] and lx.spoken_names("tv1") == ["telly"]
+    assert all(is_speakable(t) for t in (("office", "one"), ("o'clock",), ("t-shirt",)))
+    assert not any(is_speakable(t) for t in (("office1",), ("a", "1"), ("-",), ("'",), ("a+b",), ()))
+
+
 def test_lexicon_proper_names_have_no_plural():
     lx = _small_lexicon()
     assert ("luca",) in lx.proper and ("lucas",) not in lx.entries
@@ -245,7 +257,10 @@ def test_jsgf_takes_no_sentence_noise_makes_of_a_command():
     for s in ("go to the kitchen", "go to the cup in the kitchen", "look for the cup", "look for the cup in the kitchen",
               "find the cup", "search the kitchen for the cup", "look at the door", "go to the cup near the door"):
         assert command(s), s
-    for s in ("go of the kitchen", "go to the cup of the kitchen", "look the cup", "look the cup in the kitchen"):
+    for s in ("look here", "look around the kitchen", "watch the door", "search the kitchen"):
+        assert command(s), s
+    for s in ("go of the kitchen", "go to the cup of the kitchen", "look the cup", "look the cup in the kitchen",
+              "look the kitchen for the cup", "look the door"):
         assert not command(s), s
     for s in ("this is the cup", "it is a cup", "a cup", "the cup", "luca", "the cup in the kitchen"):
         assert categorize(s), s
