@@ -185,9 +185,9 @@ ENROLL_NOISE_SEED = 7_770_000
 NOISE_COPIES = 6
 """Noisy copies of each enrollment prompt when a model is adapted for noise (``noise_db``): the prompts
 are read once, and each reading is heard with this many draws of the noise. On the development commands
-at 10 dB (``tools/noise_enrollment_dev.py``), word error rate en-us / en-gb with one copy 0.172 / 0.168,
-three 0.115 / 0.148, six 0.090 / 0.152; making the model takes 2 min with six against 40 s with one.
-On table-3.5's 10 dB rows one copy gave 0.155 / 0.163, six 0.106 / 0.110."""
+at 10 dB (``tools/noise_enrollment_dev.py``), word error rate en-us / en-gb with one copy 0.123 / 0.135,
+three 0.090 / 0.123, six 0.078 / 0.123 (with the speech grammar before ``jsgf.ATTACH`` lost "of":
+0.172 / 0.168, 0.115 / 0.148, 0.090 / 0.152); making the model takes 2 min with six against 40 s with one."""
 
 
 def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
