@@ -91,8 +91,8 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
     variants = []
     for rule in rules:
         lus = [lu for lu in rule.lus if lu]
-        strict = [lu for lu in lus if lu in PREPOSITION_VERBS]
-        if strict and len(strict) < len(lus) and any(r.kind == "np|pp" for r in rule.roles):
+        strict = [lu for lu in lus if lu in PREPOSITION_VERBS] if any(r.kind == "np|pp" for r in rule.roles) else []
+        if strict and len(strict) < len(lus):
             variants += [(rule, [lu for lu in lus if lu not in strict], False), (rule, strict, True)]
         else:
             variants.append((rule, lus, bool(strict)))
