@@ -19,6 +19,12 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
 knowbot.experiments.speech.enrolled_model), and the margin chosen is the adapted models' (ADAPTED_MARGIN_*).
+With --adapted and --noise-db 10 the sample grammar's dev sentences are also heard with white noise at
+that SNR (seeds of their own, apart from the rejection experiment's), each voice recognised with its model
+adapted for noise (the prompts clean plus NOISE_COPIES noisy copies, as the experiment's noisy rows), and
+one margin is chosen for both conditions: at most --max-false in-grammar rejected on each set.
+
+    .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --noise-db 10 [--reuse]
 """
 from __future__ import annotations
 
@@ -39,6 +45,8 @@ TARGET = 0.9
 """The issue's target: at least 90 % of out-of-grammar utterances rejected (with at most 5 % of in-grammar
 ones). With pocketsphinx's model only the sample grammar can reach it, and the rates' sum alone chose
 88 % / 48 % (sample / command grammar) over 91 % / 43 %."""
+DEV_NOISE_SEED = 31
+"""run_cases' noise seed for the dev sentences (the rejection experiment's test sentences use 0)."""
 GRID = ((0.0,), (0.0, 0.5, 1.0), (0.0, -50.0, -100.0, -200.0, -400.0), (0.0, 0.25, 0.5), (0.0, 0.1, 0.25, 0.5))
 
 
@@ -81,6 +89,11 @@ def main() -> int:
     ap.add_argument("--adapted", metavar="DIR",
                     help="recognise with each voice's speaker-adapted model (enrollment prompts, clean; made in DIR) "
                          "and choose ADAPTED_MARGIN_WEIGHTS and ADAPTED_MARGIN_OFFSET")
+    ap.add_argument("--reuse", action="store_true",
+                    help="with --adapted: take the adaptations already in DIR (as the experiments leave them in "
+                         "OUT/enrolled: VOICE, VOICE-10dB) instead of making them again")
+    ap.add_argument("--noise-db", type=float, metavar="SNR",
+                    help="with --adapted: also the sample grammar's dev sentences at this SNR, with models adapted for it")
     ap.add_argument("--from-json", metavar="FILE", help="choose from measurements written by --json (no recognition)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a Recognizer setting to calibrate with (a JSON value), e.g. --set gaussians=8")
@@ -105,13 +118,30 @@ def main() -> int:
 
         from knowbot.experiments.speech import enrolled_model
 
-        models = {v: enrolled_model(v, Path(args.adapted) / v) for v in VOICES}
-    for which in filter(None, args.grammars.split(",")):
+        from knowbot.language.adapt import MANIFEST
+
+        def model(voice: str, d: Path, **kw) -> Path:
+            return d if args.reuse and (d / MANIFEST).is_file() else enrolled_model(voice, d, **kw)
+
+        models = {v: model(v, Path(args.adapted) / v) for v in VOICES}
+        if args.noise_db is not None:
+            noisy = {v: model(v, Path(args.adapted) / f"{v}-{args.noise_db:g}dB", noise_db=args.noise_db)
+                     for v in VOICES}
+    elif args.noise_db is not None and not args.from_json:
+        ap.error("--noise-db needs --adapted")
+    todo = [(w, None) for w in filter(None, args.grammars.split(","))]
+    if args.noise_db is not None and not args.from_json:
+        todo.append(("sample", args.noise_db))
+    for which, snr in todo:
         jsgf, sentences = dev_sets(which)
         cases = []
-        for voices, kw in ([((v,), {"model": models[v]}) for v in VOICES] if models else [(VOICES, {})]):
+        use = models if snr is None else noisy
+        for voices, kw in ([((v,), {"model": use[v]}) for v in VOICES] if use else [(VOICES, {})]):
             rec = Recognizer({"commands": jsgf}, **kw, **settings)
-            cases += run_cases(rec, sentences, "dev", voices, (None,), progress=f"calibrate {which}")[0]
+            cases += run_cases(rec, sentences, "dev", voices, (snr,), seed=DEV_NOISE_SEED,
+                               progress=f"calibrate {which}{'' if snr is None else f' {snr:g} dB'}")[0]
+        if snr is not None:
+            which = f"{which} {snr:g} dB"
         feats = [(c.group == "in grammar", [c.recognition.scores[k] for k in KEYS] if c.recognition.scores else None)
                  for c in cases]
         sets[which] = ([f for i, f in feats if i], [f for i, f in feats if not i])

@@ -4,11 +4,14 @@ Word error rate, exact sentences and rejections on the corpus's development comm
 every 10 of knowbot/language/data/commands.yaml; table-3.5 speaks offsets 0 of every 5), espeak-ng voices
 en-us and en-gb, with white noise at 10 dB SNR (noise seeds of their own, apart from the enrollment's and
 table-3.5's), on table-3.5's contextual grammars (the corpus's names), each voice recognised with its model
-MAP-adapted on the 150 enrollment prompts read clean plus N noisy copies of each
-(:func:`knowbot.experiments.speech.enrolled_model` with ``copies=N``). The figures in the docstring of
-``NOISE_COPIES`` in knowbot/experiments/speech.py come from it.
+MAP-adapted on the 150 enrollment prompts read clean plus N noisy copies of each, in P alignment and
+re-estimation passes (:func:`knowbot.experiments.speech.enrolled_model` with ``copies=N, passes=P``). The
+figures in the docstrings of ``NOISE_COPIES`` and ``NOISE_PASSES`` in knowbot/experiments/speech.py come
+from it; with ``--snr clean`` the test commands and the enrollment are clean (``NOISE_PASSES``' clean figures).
 
-    .venv/bin/python tools/noise_enrollment_dev.py [--copies 1 3 6] [--voices en-us en-gb] [--models DIR]
+    .venv/bin/python tools/noise_enrollment_dev.py [--copies 1 3 6] [--passes 1] [--voices en-us en-gb] [--models DIR]
+    .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 1 2 3
+    .venv/bin/python tools/noise_enrollment_dev.py --snr clean --passes 1 2
 
 Models are kept in ``--models`` (default /tmp/knowbot-noise-enrollment) and made again with ``--rebuild``.
 """
@@ -33,7 +36,8 @@ def main() -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--copies", type=int, nargs="+", default=[1, 3, 6])
     ap.add_argument("--voices", nargs="+", default=["en-us", "en-gb"])
-    ap.add_argument("--snr", type=float, default=10.0)
+    ap.add_argument("--passes", type=int, nargs="+", default=[1])
+    ap.add_argument("--snr", default="10", help="the SNR in dB (default 10), or clean")
     ap.add_argument("--models", type=Path, default=Path("/tmp/knowbot-noise-enrollment"))
     ap.add_argument("--rebuild", action="store_true")
     args = ap.parse_args()
@@ -43,14 +47,19 @@ def main() -> int:
     grammars = {ctx: to_jsgf(lexicon, active_grammars([ctx] if ctx != "command" else []), name=ctx)
                 for ctx in sorted({c["context"] for c in dev})}
     refs = [" ".join(tokenize(c["text"])) for c in dev]
-    print(f"{len(dev)} dev commands, white noise at {args.snr:g} dB SNR; WER, exact sentences, rejected")
+    snr = None if args.snr == "clean" else float(args.snr)
+    runs = [(n, p) for n in (args.copies if snr is not None else [0]) for p in args.passes]
+    print(f"{len(dev)} dev commands, " + ("clean" if snr is None else f"white noise at {snr:g} dB SNR")
+          + "; WER, exact sentences, rejected")
     for v in args.voices:
-        tests = [add_noise(_utterance_audio(c["text"], v), args.snr, seed=TEST_NOISE_SEED + i) for i, c in enumerate(dev)]
-        for n in args.copies:
-            d = args.models / f"{v}-{args.snr:g}dB-x{n}"
+        tests = [_utterance_audio(c["text"], v) for c in dev]
+        if snr is not None:
+            tests = [add_noise(x, snr, seed=TEST_NOISE_SEED + i) for i, x in enumerate(tests)]
+        for n, p in runs:
+            d = args.models / ((f"{v}-clean" if snr is None else f"{v}-{snr:g}dB-x{n}") + ("" if p == 1 else f"-p{p}"))
             t0 = time.perf_counter()
             if args.rebuild or not (d / "knowbot-adaptation.json").exists():
-                enrolled_model(v, d, noise_db=args.snr, copies=n, progress=False)
+                enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, progress=False)
             made = time.perf_counter() - t0
             rec = Recognizer(dict(grammars), model=d)
             hyps, rejected = [], 0
@@ -60,7 +69,8 @@ def main() -> int:
                 hyps.append(r.text)
                 rejected += r.rejected
             exact = sum(a == b for a, b in zip(refs, hyps))
-            print(f"{v}  {n} noisy cop{'y' if n == 1 else 'ies'}:  WER {wer(refs, hyps):.3f}  exact {exact}/{len(dev)}"
+            what = "clean" if snr is None else f"{n} noisy cop{'y' if n == 1 else 'ies'}"
+            print(f"{v}  {what}, {p} pass{'' if p == 1 else 'es'}:  WER {wer(refs, hyps):.3f}  exact {exact}/{len(dev)}"
                   f"  rejected {rejected}  (model made in {made:.0f} s)", flush=True)
     return 0
 

@@ -221,7 +221,7 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
             if adapted and missing:
                 notes.append("speaker-adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
             elif adapted:
-                from knowbot.experiments.speech import NOISE_COPIES, enrolled_model
+                from knowbot.experiments.speech import NOISE_COPIES, NOISE_PASSES, enrolled_model
 
                 where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
                 for voice in ("en-us", "en-gb"):
@@ -234,7 +234,8 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                 notes.append("adapted: pocketsphinx's model MAP-adapted to the voice (knowbot.language.adapt) on the 150 "
                              "enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus command), read "
                              "clean for the clean rows; for the noisy rows each reading also heard with "
-                             f"{NOISE_COPIES} draws of noise at 10 dB SNR (other seeds than the tests')")
+                             f"{NOISE_COPIES} draws of noise at 10 dB SNR (other seeds than the tests'), adapted in "
+                             f"{NOISE_PASSES} passes (the second aligns with the first's model)")
             with tmp:
                 for voice, noise, model in conditions:
                     rec = Recognizer(grammars, **({"model": model} if model is not None else {}))

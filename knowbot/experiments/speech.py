@@ -190,6 +190,16 @@ three 0.090 / 0.123, six 0.078 / 0.123 (with the speech grammar before ``jsgf.AT
 0.172 / 0.168, 0.115 / 0.148, 0.090 / 0.152); making the model takes 2 min with six against 40 s with one."""
 
 
+NOISE_PASSES = 2
+"""Alignment and re-estimation passes (:func:`knowbot.language.adapt.adapt`'s ``passes``) when a model is
+adapted for noise: the base model aligns noisy recordings poorly, and a second pass aligns them with the
+model the first made. On the development commands at 10 dB (``tools/noise_enrollment_dev.py --passes``),
+with six copies, WER en-us / en-gb 0.078 / 0.123 with one pass, 0.049 / 0.098 with two, 0.053 / 0.102 with
+three; on clean speech a model adapted on the clean prompts gained nothing from a second pass (0.041 /
+0.082 with one, 0.041 / 0.090 with two), so clean adaptations make one. Making the model takes about
+twice as long (3.5 min for six copies, on a slow machine)."""
+
+
 def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
                           noise_db: float | None = None, *,
                           copies: int = NOISE_COPIES) -> Iterator[tuple[np.ndarray, str]]:
@@ -214,13 +224,16 @@ def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
 
 def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,
                    prompts: Sequence[str] | None = None, copies: int = NOISE_COPIES,
-                   progress: bool | str = True) -> Path:
+                   passes: int | None = None, progress: bool | str = True) -> Path:
     """An acoustic model adapted (MAP) to espeak-ng's ``voice`` on :func:`enrollment_recordings`,
-    written to ``out_dir`` (replaced). Returns the directory, for ``Recognizer(model=...)``."""
+    written to ``out_dir`` (replaced), in ``passes`` passes (:data:`NOISE_PASSES` with ``noise_db``,
+    else 1). Returns the directory, for ``Recognizer(model=...)``."""
     from knowbot.language.adapt import adapt
 
+    if passes is None:
+        passes = NOISE_PASSES if noise_db is not None else 1
     adapt(list(enrollment_recordings(voice, prompts, noise_db, copies=copies)), out_dir, voice=voice,
-          overwrite=True, progress=progress)
+          overwrite=True, passes=passes, progress=progress)
     return Path(out_dir)
 
 
@@ -344,7 +357,8 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
     """The held-out sentences of ``speech_rejection.yaml`` on its sample grammar (clean and 10 dB) and
     on the language package's command grammar (clean), with pocketsphinx's model and, with ``adapted``,
     with each voice's speaker-adapted model (:func:`enrolled_model`: the enrollment prompts read clean,
-    for clean speech; clean plus ``NOISE_COPIES`` copies at 10 dB, for noisy speech)."""
+    for clean speech; clean plus ``NOISE_COPIES`` copies at 10 dB in ``NOISE_PASSES`` passes, for noisy
+    speech)."""
     import tempfile
 
     from knowbot.language.adapt import tools_missing
@@ -383,7 +397,8 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
                                    **{(v, 10): {"model": noisy[v]} for v in VOICES}}))
         notes.append("adapted: MAP adaptation of pocketsphinx's model to each voice on the 150 enrollment prompts "
                      "(knowbot/language/data/enrollment.txt), read clean for the clean rows; for the noisy rows each "
-                     f"reading also heard with {NOISE_COPIES} draws of noise at 10 dB (other seeds than the tests'); "
+                     f"reading also heard with {NOISE_COPIES} draws of noise at 10 dB (other seeds than the tests'), "
+                     f"adapted in {NOISE_PASSES} passes; "
                      "the margin is the adapted models' "
                      "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET)")
     t_cpu = {"sample": 0.0, "command": 0.0}

@@ -59,6 +59,8 @@ _MODEL_FILES = ("means", "variances", "transition_matrices", "mdef", "feat.param
 MAX_FRAMES_PER_STATE = 8.0
 """A recording whose alignment gives more 10 ms frames per HMM state than this is taken for one whose
 text was not what was said (about 2 for read prompts; 16 for a sentence given the text "yes")."""
+MAX_PASSES = 5
+"""Most alignment and re-estimation passes :func:`adapt` makes."""
 _WORD = re.compile(r"[a-z](?:[a-z'\-]*[a-z])?|[a-z]")
 
 
@@ -68,7 +70,8 @@ class AdaptedModel:
     (``"default"``: pocketsphinx's US English model), the number of ``utterances`` given and
     ``aligned`` (those bw could align with their text), their ``seconds`` of audio, and those
     ``ignored`` (their ids, ``u000`` for the first): bw could not align them, or their alignment
-    stretched the text over far too much audio (:data:`MAX_FRAMES_PER_STATE`)."""
+    stretched the text over far too much audio (:data:`MAX_FRAMES_PER_STATE`); ``passes``, the
+    alignment and re-estimation passes (MAP)."""
 
     path: str
     method: str
@@ -78,6 +81,7 @@ class AdaptedModel:
     seconds: float
     ignored: tuple[str, ...] = ()
     created: str = ""
+    passes: int = 1
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -288,7 +292,7 @@ def _parent_made(out: Path) -> Iterator[None]:
 
 def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, method: str = "map",
           base: str | os.PathLike | None = None, voice: str = "en-us", words: dict[str, str] | None = None,
-          overwrite: bool = False, progress: bool | str = True) -> AdaptedModel:
+          overwrite: bool = False, passes: int = 1, progress: bool | str = True) -> AdaptedModel:
     """Adapts an acoustic model to the speaker of ``recordings``.
 
     Args:
@@ -298,6 +302,11 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         method: ``"map"`` (a whole adapted model) or ``"mllr"`` (a transform of the base model).
         base: the model to adapt (pocketsphinx's US English model by default).
         voice: espeak-ng voice whose letter-to-sound rules pronounce words the dictionary lacks.
+        passes: MAP only: alignment and re-estimation passes. The first aligns the recordings with the
+            base model; each further pass aligns them again with the model the pass before made, and
+            re-estimates from the base model's prior, as an EM iteration of MAP. It pays on noisy
+            recordings, which the base model aligns poorly (:data:`knowbot.experiments.speech.NOISE_PASSES`);
+            each pass costs about as much as the first alignment.
         words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
         overwrite: replace an adaptation already in ``out``.
         progress: show progress on stderr for long runs (a string gives the title).
@@ -314,6 +323,10 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
 
     if method not in METHODS:
         raise KnowbotError(f"method must be one of {', '.join(METHODS)}, not {method!r}", field="method")
+    if isinstance(passes, bool) or not isinstance(passes, int) or not 1 <= passes <= MAX_PASSES:
+        raise KnowbotError(f"passes must be a whole number 1..{MAX_PASSES}, not {passes!r}", field="passes")
+    if passes > 1 and method != "map":
+        raise KnowbotError(f"{passes} passes: only MAP adaptation takes more than one", field="passes")
     base_dir = Path(base) if base is not None else default_model()
     _check_model(base_dir)
     out_dir = Path(out)
@@ -326,7 +339,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     if not items:
         raise KnowbotError("no recordings to adapt on", field="recordings")
     title = progress if isinstance(progress, str) else "adapt"
-    prog = Progress(title, total=len(items) + 2) if progress else None
+    prog = Progress(title, total=len(items) + 1 + passes) if progress else None
 
     with _parent_made(out_dir), tempfile.TemporaryDirectory(prefix="knowbot-adapt-", dir=out_dir.parent) as tmp:
         work = Path(tmp)
@@ -368,9 +381,9 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         ts2cb = {"ptm": ".ptm.", "semi": ".semi.", "cont": ".cont."}.get(kind, ".cont.")
         feat = [a for k in ("-feat", "-svspec", "-agc", "-varnorm", "-lda", "-ldadim") if k in params
                 for a in (k, params[k] if k != "-lda" else str(base_dir / params[k]))]
-        def align(fileids: Path, transcription: Path, accum: Path) -> str:
+        def align(fileids: Path, transcription: Path, accum: Path, hmm: Path = train) -> str:
             accum.mkdir()
-            return _run([tools["bw"], "-hmmdir", str(train), "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
+            return _run([tools["bw"], "-hmmdir", str(hmm), "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
                          *feat, "-cmn", params.get("-cmn", "batch"), "-dictfn", str(work / "train.dict"),
                          "-fdictfn", str(train / "noisedict"), "-ctlfn", str(fileids), "-lsnfn", str(transcription),
                          "-cepdir", str(audio_dir), "-cepext", "mfc", "-accumdir", str(accum)],
@@ -387,12 +400,14 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         if len(ignored) == len(ids):
             raise KnowbotError("no recording could be aligned with its text: are the texts what was said?",
                                field="recordings")
+        fileids, transcription = work / "train.fileids", work / "train.transcription"
         if stretched:
             keep = [k for k, u in enumerate(ids) if u not in ignored]
-            (work / "kept.fileids").write_text("".join(ids[k] + "\n" for k in keep))
-            (work / "kept.transcription").write_text("".join(lines[k] + "\n" for k in keep))
+            fileids, transcription = work / "kept.fileids", work / "kept.transcription"
+            fileids.write_text("".join(ids[k] + "\n" for k in keep))
+            transcription.write_text("".join(lines[k] + "\n" for k in keep))
             accum = work / "accum_kept"
-            align(work / "kept.fileids", work / "kept.transcription", accum)
+            align(fileids, transcription, accum)
         if prog:
             prog.step("alignment")
 
@@ -402,19 +417,34 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             for f in ("mdef", "feat.params", "noisedict"):
                 if (base_dir / f).is_file():
                     shutil.copy(base_dir / f, result / f)
-            _run([tools["map_adapt"], "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
-                  "-meanfn", str(train / "means"), "-varfn", str(train / "variances"),
-                  "-mixwfn", str(train / "mixture_weights"), "-tmatfn", str(train / "transition_matrices"),
-                  "-accumdir", str(accum), "-mapmeanfn", str(result / "means"),
-                  "-mapvarfn", str(result / "variances"), "-mapmixwfn", str(result / "mixture_weights"),
-                  "-maptmatfn", str(result / "transition_matrices")], "map_adapt", work / "map.log")
+            for k in range(1, passes + 1):
+                if k > 1:
+                    # the next pass aligns with this pass's model (sharper state posteriors, above all on
+                    # noisy recordings) and re-estimates from the base model's prior again
+                    hmm = work / f"pass{k}"
+                    hmm.mkdir()
+                    for f in ("means", "variances", "mixture_weights", "transition_matrices"):
+                        shutil.copy(result / f, hmm / f)
+                    for f in ("mdef.txt", "feat.params", "noisedict"):
+                        if (train / f).is_file():
+                            shutil.copy(train / f, hmm / f)
+                    accum = work / f"accum_pass{k}"
+                    align(fileids, transcription, accum, hmm)
+                    if prog:
+                        prog.step(f"alignment, pass {k}")
+                _run([tools["map_adapt"], "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
+                      "-meanfn", str(train / "means"), "-varfn", str(train / "variances"),
+                      "-mixwfn", str(train / "mixture_weights"), "-tmatfn", str(train / "transition_matrices"),
+                      "-accumdir", str(accum), "-mapmeanfn", str(result / "means"),
+                      "-mapvarfn", str(result / "variances"), "-mapmixwfn", str(result / "mixture_weights"),
+                      "-maptmatfn", str(result / "transition_matrices")], "map_adapt", work / f"map{k}.log")
         else:
             _run([tools["mllr_solve"], "-meanfn", str(train / "means"), "-varfn", str(train / "variances"),
                   "-outmllrfn", str(result / "mllr_matrix"), "-accumdir", str(accum)], "mllr_solve",
                  work / "mllr.log")
         base_name = "default" if base is None else str(base_dir.resolve())
         model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
-                             round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"))
+                             round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes)
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -430,7 +460,8 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
     try:
         d = json.loads((p / MANIFEST).read_text())
         return AdaptedModel(str(p), d["method"], d["base"], int(d["utterances"]), int(d["aligned"]),
-                            float(d["seconds"]), tuple(d.get("ignored", ())), d.get("created", ""))
+                            float(d["seconds"]), tuple(d.get("ignored", ())), d.get("created", ""),
+                            int(d.get("passes", 1)))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

@@ -70,6 +70,9 @@ def register(sub: Any, parser_class: type) -> None:
                     help="with --voice: also adapt on noisy copies of every prompt, white noise at this SNR (dB)")
     ad.add_argument("--noise-copies", type=int, metavar="N",
                     help="with --noise-db: noisy copies of every prompt, each its own noise (default 6)")
+    ad.add_argument("--passes", type=int, metavar="N",
+                    help="MAP: alignment and re-estimation passes, 1..5 (default 2 with --noise-db, else 1); "
+                         "each pass after the first aligns again with the model the one before made")
     ad.add_argument("--write-texts", metavar="RDIR",
                     help="with --prompts-list: write RDIR/NNN.txt for every prompt, to record NNN.wav next to it")
     ad.add_argument("--overwrite", action="store_true", help="replace an adaptation already in DIR")
@@ -193,11 +196,12 @@ def _say(args: argparse.Namespace) -> int:
 
 
 def _adapt(args: argparse.Namespace) -> int:
-    from knowbot.language.adapt import enrollment_prompts
+    from knowbot.language.adapt import MAX_PASSES, enrollment_prompts
 
     if args.prompts_list:
         for opt, given in (("-o", args.out), ("--noise-db", args.noise_db is not None),
-                           ("--noise-copies", args.noise_copies is not None), ("--overwrite", args.overwrite)):
+                           ("--noise-copies", args.noise_copies is not None), ("--passes", args.passes is not None),
+                           ("--overwrite", args.overwrite)):
             if given:
                 raise KnowbotError(f"{opt} is not for --prompts-list", field=opt)
         return _prompts_list(enrollment_prompts(args.prompts), args)
@@ -208,6 +212,10 @@ def _adapt(args: argparse.Namespace) -> int:
                            "to read) or --voice VOICE (a synthetic espeak-ng speaker)", field="recordings")
     if not args.out:
         raise KnowbotError("give the model directory to write: -o DIR", field="--out")
+    if args.passes is not None and not 1 <= args.passes <= MAX_PASSES:
+        raise KnowbotError(f"--passes must be 1..{MAX_PASSES}, not {args.passes}", field="--passes")
+    if args.passes is not None and args.passes > 1 and args.method != "map":
+        raise KnowbotError("--passes above 1 is for --method map", field="--passes")
     if args.recordings is not None:
         for opt, given in (("--prompts", args.prompts), ("--noise-db", args.noise_db),
                            ("--noise-copies", args.noise_copies)):
@@ -239,11 +247,13 @@ def _name(uid: str, names: list[str]) -> str:
 
 
 def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voice: str) -> Any:
+    from knowbot.experiments.speech import NOISE_PASSES
     from knowbot.language.adapt import adapt
 
+    passes = args.passes if args.passes is not None else NOISE_PASSES if args.noise_db is not None else 1
     try:
         return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
-                     progress=f"adapt {Path(args.out).name}")
+                     passes=passes, progress=f"adapt {Path(args.out).name}")
     except KnowbotError as e:  # adapt() names a recording by its index: say which one it is
         m = re.match(r"recording (\d+)", e.problem)
         if m is None or not int(m.group(1)) < len(names):

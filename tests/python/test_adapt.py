@@ -248,6 +248,31 @@ def test_bad_arguments(tmp_path, speak):
     (tmp_path / "file").write_text("x")
     with pytest.raises(KnowbotError, match="already exists"):
         adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "file", overwrite=True, progress=False)
+    for passes in (0, 6, True, 2.0, "2"):
+        with pytest.raises(KnowbotError, match=re.escape(f"passes must be a whole number 1..5, not {passes!r}")):
+            adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", passes=passes, progress=False)
+    with pytest.raises(KnowbotError, match="2 passes: only MAP adaptation takes more than one"):
+        adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", method="mllr", passes=2, progress=False)
+    assert not (tmp_path / "m").exists()
+
+
+@needs_tools
+def test_a_second_pass_aligns_with_the_first_passes_model(tmp_path, speak):
+    from knowbot.experiments.speech import add_noise
+
+    recs = [(x, t) for i, t in enumerate(PROMPTS[:20]) for x in (speak(t), add_noise(speak(t), 10, seed=900 + i))]
+    one = adapt(recs, tmp_path / "one", voice="en-gb", progress=False)
+    two = adapt(recs, tmp_path / "two", voice="en-gb", passes=2, progress=False)
+    assert (one.passes, two.passes, two.utterances, two.aligned) == (1, 2, 40, 40)
+    assert load_adapted(tmp_path / "two") == two and json.loads((tmp_path / "two" / MANIFEST).read_text())["passes"] == 2
+    means = {k: (tmp_path / k / "means").read_bytes() for k in ("one", "two")}
+    assert means["one"] != means["two"]  # the second pass re-estimated from other alignments
+    # the prior stays the base model's: not the same as adapting the first pass's model once more
+    chained = adapt(recs, tmp_path / "chained", voice="en-gb", base=tmp_path / "one", progress=False)
+    assert chained.base == str((tmp_path / "one").resolve())
+    assert (tmp_path / "chained" / "means").read_bytes() != means["two"]
+    rec = Recognizer({"commands": GRAMMAR}, model=tmp_path / "two")
+    assert rec.recognize(speak("bring the book to the office")).text == "bring the book to the office"
 
 
 @needs_tools
@@ -350,6 +375,8 @@ def test_cli_bad_input(tmp_path, capsys):
     assert "-o DIR" in capsys.readouterr().err
     assert main(["adapt", "-o", str(out), "--recordings", str(rdir), "--noise-db", "10"]) == 2
     assert "--noise-db is for --voice" in capsys.readouterr().err
+    assert main(["adapt", "--prompts-list", "--passes", "2"]) == 2
+    assert "--passes is not for --prompts-list" in capsys.readouterr().err
     with pytest.raises(SystemExit) as e:
         main(["adapt", "-o", str(out), "--voice", "en-us", "--method", "foo"])
     assert e.value.code == 2
@@ -388,7 +415,9 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     prompts.write_text("\n".join(PROMPTS[80:95]) + "\n")
     out = tmp_path / "en-us"
     for bad, problem in ((["--noise-copies", "2"], "--noise-copies goes with --noise-db"),
-                         (["--noise-db", "10", "--noise-copies", "0"], "--noise-copies must be 1..20, not 0")):
+                         (["--noise-db", "10", "--noise-copies", "0"], "--noise-copies must be 1..20, not 0"),
+                         (["--passes", "0"], "--passes must be 1..5, not 0"),
+                         (["--passes", "2", "--method", "mllr"], "--passes above 1 is for --method map")):
         assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts), *bad]) == 2
         assert problem in capsys.readouterr().err
     assert not out.exists()
@@ -397,6 +426,7 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     doc = json.loads(capsys.readouterr().out)
     assert doc == load_adapted(out).to_dict()
     assert (doc["method"], doc["utterances"], doc["aligned"]) == ("map", 45, 45)  # 15 clean, 2 x 15 at 10 dB
+    assert doc["passes"] == 2  # NOISE_PASSES: adapted for noise
     assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts)]) == 2
     assert "already exists" in capsys.readouterr().err
     grammar, wav = tmp_path / "nav.jsgf", tmp_path / "cmd.wav"
