@@ -19,12 +19,14 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
 knowbot.experiments.speech.enrolled_model), and the margin chosen is the adapted models' (ADAPTED_MARGIN_*).
-With --adapted and --noise-db 10 the sample grammar's dev sentences are also heard with white noise at
-that SNR (seeds of their own, apart from the rejection experiment's), each voice recognised with its model
-adapted for noise (the prompts clean plus NOISE_COPIES noisy copies, as the experiment's noisy rows), and
-one margin is chosen for both conditions: at most --max-false in-grammar rejected on each set.
+With --noise-db 10 the sample grammar's dev sentences are also heard with white noise at that SNR (seeds
+of their own, apart from the rejection experiment's), with --adapted each voice recognised with its model
+adapted for noise (the prompts clean plus NOISE_COPIES noisy copies in NOISE_PASSES passes, as the
+experiment's noisy rows), and the margin for noise (NOISY_MARGIN_*, ADAPTED_NOISY_MARGIN_*: the
+recogniser takes it for inputs whose estimated SNR is under NOISY_SNR) is chosen on them alone.
 
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --noise-db 10 [--reuse]
+    .venv/bin/python tools/calibrate_rejection.py --noise-db 10 --grammars sample
 """
 from __future__ import annotations
 
@@ -35,7 +37,7 @@ import json
 import numpy as np
 
 from knowbot.experiments.speech import VOICES, command_grammar, load_sentences, run_cases
-from knowbot.language.speech import Recognizer
+from knowbot.language.speech import NOISY_SNR, Recognizer
 
 KEYS = ("score", "glob", "absorbed", "words", "worst")
 # the raw per-frame score ("score") is left out (weight 0): it falls with the noise level, and a margin
@@ -93,7 +95,8 @@ def main() -> int:
                     help="with --adapted: take the adaptations already in DIR (as the experiments leave them in "
                          "OUT/enrolled: VOICE, VOICE-10dB) instead of making them again")
     ap.add_argument("--noise-db", type=float, metavar="SNR",
-                    help="with --adapted: also the sample grammar's dev sentences at this SNR, with models adapted for it")
+                    help="also the sample grammar's dev sentences at this SNR (with --adapted, with models adapted "
+                         "for it), to choose the margin for noise (NOISY_MARGIN_*)")
     ap.add_argument("--from-json", metavar="FILE", help="choose from measurements written by --json (no recognition)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a Recognizer setting to calibrate with (a JSON value), e.g. --set gaussians=8")
@@ -113,6 +116,7 @@ def main() -> int:
                      for c in dump if c["grammar"] == which]
             sets[which] = ([f for i, f in feats if i], [f for i, f in feats if not i])
         args.grammars = ""
+        args.noise_db = None
     if args.adapted and not args.from_json:
         from pathlib import Path
 
@@ -128,14 +132,14 @@ def main() -> int:
             noisy = {v: model(v, Path(args.adapted) / f"{v}-{args.noise_db:g}dB", noise_db=args.noise_db)
                      for v in VOICES}
     elif args.noise_db is not None and not args.from_json:
-        ap.error("--noise-db needs --adapted")
+        noisy = {}  # pocketsphinx's model hears the noisy dev sentences too
     todo = [(w, None) for w in filter(None, args.grammars.split(","))]
     if args.noise_db is not None and not args.from_json:
         todo.append(("sample", args.noise_db))
     for which, snr in todo:
         jsgf, sentences = dev_sets(which)
         cases = []
-        use = models if snr is None else noisy
+        use = models if snr is None else noisy  # {}: pocketsphinx's model
         for voices, kw in ([((v,), {"model": use[v]}) for v in VOICES] if use else [(VOICES, {})]):
             rec = Recognizer({"commands": jsgf}, **kw, **settings)
             cases += run_cases(rec, sentences, "dev", voices, (snr,), seed=DEV_NOISE_SEED,
@@ -150,15 +154,26 @@ def main() -> int:
     if args.json and not args.from_json:
         with open(args.json, "w") as fh:
             json.dump(dump, fh, indent=1)
-    w, thr, rejected = choose(sets, args.max_false)
     prefix = "ADAPTED_" if models or args.adapted else ""
-    print(f"{prefix}MARGIN_WEIGHTS =", dict(zip(KEYS, w)))
-    print(f"{prefix}MARGIN_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
-    for g, (ig, og) in sets.items():
-        false = sum(1 for f in ig if not f or np.dot(w, f) < thr)
-        print(f"{g}: dev {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions; out of grammar rejected "
-              f"{rejected[g]}/{len(og)} = {100 * rejected[g] / len(og):.1f} %, in grammar {false}/{len(ig)} = "
-              f"{100 * false / len(ig):.1f} %")
+    # clean sets choose the clean margin, noisy ones ("sample 10 dB") the margin for noise (NOISY_SNR)
+    for noisy in (False, True):
+        part = {g: v for g, v in sets.items() if ("dB" in g) == noisy}
+        if not part:
+            continue
+        w, thr, rejected = choose(part, args.max_false)
+        name = prefix + ("NOISY_" if noisy else "") + "MARGIN"
+        print(f"{name}_WEIGHTS =", dict(zip(KEYS, w)))
+        print(f"{name}_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
+        for g, (ig, og) in part.items():
+            false = sum(1 for f in ig if not f or np.dot(w, f) < thr)
+            print(f"{g}: dev {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions; out of grammar rejected "
+                  f"{rejected[g]}/{len(og)} = {100 * rejected[g] / len(og):.1f} %, in grammar {false}/{len(ig)} = "
+                  f"{100 * false / len(ig):.1f} %")
+    # the recogniser picks the margin by the input's estimated SNR: how many dev inputs it would misplace
+    snrs = [(("dB" in c["grammar"]), c["scores"].get("snr")) for c in dump if c["scores"]]
+    if any(s is not None for _, s in snrs):
+        wrong = sum(1 for noisy, s in snrs if s is not None and (s < NOISY_SNR) != noisy)
+        print(f"estimated SNR on the wrong side of NOISY_SNR ({NOISY_SNR:g} dB): {wrong} of {len(snrs)} dev inputs")
     return 0
 
 

@@ -321,8 +321,9 @@ def oracle_threshold(cases: Iterable[_Case], max_false_rejection: float = 0.05,
 
 
 def _block(cases: list[_Case], grammar: str, model: str, rows: list[dict[str, Any]], summary: dict[str, Any],
-           prefix: str, weights: dict[str, float] | None) -> None:
-    """Rows (per noise, set and voice) and summary figures (per noise) of one grammar x model block."""
+           prefix: str, weights: dict[str, float] | None, noisy_weights: dict[str, float] | None = None) -> None:
+    """Rows (per noise, set and voice) and summary figures (per noise) of one grammar x model block; the
+    oracle thresholds are of the margin with ``weights`` (clean) and ``noisy_weights`` (noisy rows)."""
     groups = ["in grammar"] + sorted({c.group for c in cases if c.group != "in grammar"})
     for snr in sorted({c.noise_db for c in cases}, key=lambda n: -1 if n is None else n):
         for g in groups:
@@ -345,7 +346,7 @@ def _block(cases: list[_Case], grammar: str, model: str, rows: list[dict[str, An
         summary[f"{prefix}in-grammar wrongly rejected % ({tag})"] = _pct(sum(c.recognition.rejected for c in ig),
                                                                          len(ig))
         summary[f"{prefix}in-grammar WER ({tag})"] = round(wer([c.text for c in ig], [c.recognition.text for c in ig]), 4)
-        thr, oog_at = oracle_threshold(cs, weights=weights)
+        thr, oog_at = oracle_threshold(cs, weights=weights if snr is None else noisy_weights)
         summary[f"{prefix}OOG rejected % at the oracle threshold ({tag}; 5 % in-grammar rejected)"] = oog_at
         if snr is None:
             oog, igr = summary[f"{prefix}OOG rejected % (clean)"] or 0.0, summary[f"{prefix}in-grammar wrongly rejected % (clean)"]
@@ -362,7 +363,8 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
     import tempfile
 
     from knowbot.language.adapt import tools_missing
-    from knowbot.language.speech import ADAPTED_MARGIN_WEIGHTS, MARGIN_OFFSET, Recognizer, espeak_available
+    from knowbot.language.speech import (ADAPTED_MARGIN_WEIGHTS, ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET,
+                                         NOISY_MARGIN_WEIGHTS, NOISY_SNR, Recognizer, espeak_available)
 
     if not espeak_available():
         raise KnowbotError("the rejection experiment needs espeak-ng: `apt-get install espeak-ng`")
@@ -400,13 +402,15 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
                      f"reading also heard with {NOISE_COPIES} draws of noise at 10 dB (other seeds than the tests'), "
                      f"adapted in {NOISE_PASSES} passes; "
                      "the margin is the adapted models' "
-                     "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET)")
+                     "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; ADAPTED_NOISY_MARGIN_* for an input whose "
+                     f"estimated SNR is under {NOISY_SNR:g} dB)")
     t_cpu = {"sample": 0.0, "command": 0.0}
     t_audio = {"sample": 0.0, "command": 0.0}
     dropped_all: dict[str, list[str]] = {}
     with tmp:
         for model, kws in models:
             weights = ADAPTED_MARGIN_WEIGHTS if model == "adapted" else None
+            noisy_weights = ADAPTED_NOISY_MARGIN_WEIGHTS if model == "adapted" else NOISY_MARGIN_WEIGHTS
             for grammar, g_jsgf, sents, noises in (("sample", jsgf, sentences, (None, 10)),
                                                    ("command", big, big_sentences, (None,))):
                 cases: list[_Case] = []
@@ -423,7 +427,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
                         for k, items in dropped.items():
                             dropped_all.setdefault(f"{k} by the {grammar} grammar", items)
                 prefix = ("" if grammar == "sample" else "command grammar: ") + ("adapted: " if model == "adapted" else "")
-                _block(cases, grammar, model, rows, summary, prefix, weights)
+                _block(cases, grammar, model, rows, summary, prefix, weights, noisy_weights)
                 if model == "pocketsphinx" and grammar == "sample" and out is not None:
                     import json
 

@@ -159,12 +159,16 @@ def test_an_adaptation_has_its_own_defaults(gb_model):
     assert rec._decoder.config["topn"] == speech.GAUSSIANS == 4
     assert rec._loop.config["ds"] == speech.ADAPTED_LOOP_DOWNSAMPLING == 2
     assert (rec.margin_offset, rec.denoise) == (speech.ADAPTED_MARGIN_OFFSET, False)
+    assert (rec.noisy_margin_weights, rec.noisy_margin_offset) == (speech.ADAPTED_NOISY_MARGIN_WEIGHTS,
+                                                                   speech.ADAPTED_NOISY_MARGIN_OFFSET)
     mine = Recognizer({"commands": GRAMMAR}, model=out, gaussians=8, loop_downsampling=1, denoise=True)
     assert mine.margin_offset == speech.ADAPTED_MARGIN_OFFSET
     assert (mine._decoder.config["topn"], mine._loop.config["ds"], mine.denoise) == (8, 1, True)
     base = Recognizer({"commands": GRAMMAR})
     assert (base._decoder.config["topn"], base._loop.config["ds"], base.margin_offset, base.denoise) == \
         (speech.GAUSSIANS, speech.LOOP_DOWNSAMPLING, speech.MARGIN_OFFSET, True)
+    assert (base.noisy_margin_weights, base.noisy_margin_offset) == (speech.NOISY_MARGIN_WEIGHTS,
+                                                                     speech.NOISY_MARGIN_OFFSET)
 
 
 def _exact(model: Path | None, speak) -> list[str]:
