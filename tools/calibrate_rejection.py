@@ -19,14 +19,13 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
 knowbot.experiments.speech.enrolled_model), and the margin chosen is the adapted models' (ADAPTED_MARGIN_*).
-With --noise-db 10 the sample grammar's dev sentences are also heard with white noise at that SNR (seeds
-of their own, apart from the rejection experiment's), with --adapted each voice recognised with its model
-adapted for noise (the prompts clean plus NOISE_COPIES noisy copies in NOISE_PASSES passes, as the
-experiment's noisy rows), and the margin for noise (NOISY_MARGIN_*, ADAPTED_NOISY_MARGIN_*: the
-recogniser takes it for inputs whose estimated SNR is under NOISY_SNR) is chosen on them alone.
+With --adapted and --noise-db 10 the sample grammar's dev sentences are also heard with white noise at
+that SNR (seeds of their own, apart from the rejection experiment's), each voice recognised with its model
+adapted for that noise (the prompts clean plus NOISE_COPIES noisy copies in NOISE_PASSES passes, as the
+experiment's noisy rows), and the margin of models adapted for noise (ADAPTED_NOISY_MARGIN_*) is chosen on
+them alone; the tool also prints what the clean margin did there.
 
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --noise-db 10 [--reuse]
-    .venv/bin/python tools/calibrate_rejection.py --noise-db 10 --grammars sample
 """
 from __future__ import annotations
 
@@ -37,7 +36,7 @@ import json
 import numpy as np
 
 from knowbot.experiments.speech import VOICES, command_grammar, load_sentences, run_cases
-from knowbot.language.speech import NOISY_SNR, Recognizer
+from knowbot.language.speech import Recognizer
 
 KEYS = ("score", "glob", "absorbed", "words", "worst")
 # the raw per-frame score ("score") is left out (weight 0): it falls with the noise level, and a margin
@@ -95,8 +94,8 @@ def main() -> int:
                     help="with --adapted: take the adaptations already in DIR (as the experiments leave them in "
                          "OUT/enrolled: VOICE, VOICE-10dB) instead of making them again")
     ap.add_argument("--noise-db", type=float, metavar="SNR",
-                    help="also the sample grammar's dev sentences at this SNR (with --adapted, with models adapted "
-                         "for it), to choose the margin for noise (NOISY_MARGIN_*)")
+                    help="with --adapted: also the sample grammar's dev sentences at this SNR, recognised with models "
+                         "adapted for it, to choose their margin (ADAPTED_NOISY_MARGIN_*)")
     ap.add_argument("--from-json", metavar="FILE", help="choose from measurements written by --json (no recognition)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a Recognizer setting to calibrate with (a JSON value), e.g. --set gaussians=8")
@@ -124,22 +123,32 @@ def main() -> int:
 
         from knowbot.language.adapt import MANIFEST
 
-        def model(voice: str, d: Path, **kw) -> Path:
-            return d if args.reuse and (d / MANIFEST).is_file() else enrolled_model(voice, d, **kw)
+        from knowbot.experiments.speech import NOISE_PASSES
+        from knowbot.language.adapt import load_adapted
+
+        def model(voice: str, d: Path, noise_db: float | None = None) -> Path:
+            if args.reuse and (d / MANIFEST).is_file():  # only one made as the experiments make it
+                m = load_adapted(d)
+                if (m.noise_db, m.passes) == (noise_db, NOISE_PASSES if noise_db is not None else 1):
+                    return d
+                print(f"{d}: adapted with other settings ({m.passes} passes, noise {m.noise_db}): made again")
+            return enrolled_model(voice, d, noise_db=noise_db)
 
         models = {v: model(v, Path(args.adapted) / v) for v in VOICES}
         if args.noise_db is not None:
-            noisy = {v: model(v, Path(args.adapted) / f"{v}-{args.noise_db:g}dB", noise_db=args.noise_db)
-                     for v in VOICES}
+            noisy_models = {v: model(v, Path(args.adapted) / f"{v}-{args.noise_db:g}dB", noise_db=args.noise_db)
+                            for v in VOICES}
     elif args.noise_db is not None and not args.from_json:
-        noisy = {}  # pocketsphinx's model hears the noisy dev sentences too
+        ap.error("--noise-db needs --adapted: the margin for noise is the models adapted for noise's")
+    elif args.reuse:
+        ap.error("--reuse goes with --adapted")
     todo = [(w, None) for w in filter(None, args.grammars.split(","))]
     if args.noise_db is not None and not args.from_json:
         todo.append(("sample", args.noise_db))
     for which, snr in todo:
         jsgf, sentences = dev_sets(which)
         cases = []
-        use = models if snr is None else noisy  # {}: pocketsphinx's model
+        use = models if snr is None else noisy_models
         for voices, kw in ([((v,), {"model": use[v]}) for v in VOICES] if use else [(VOICES, {})]):
             rec = Recognizer({"commands": jsgf}, **kw, **settings)
             cases += run_cases(rec, sentences, "dev", voices, (snr,), seed=DEV_NOISE_SEED,
@@ -155,13 +164,13 @@ def main() -> int:
         with open(args.json, "w") as fh:
             json.dump(dump, fh, indent=1)
     prefix = "ADAPTED_" if models or args.adapted else ""
-    # clean sets choose the clean margin, noisy ones ("sample 10 dB") the margin for noise (NOISY_SNR)
+    # clean sets choose the clean margin, noisy ones ("sample 10 dB") the margin for models adapted for noise
     for noisy in (False, True):
         part = {g: v for g, v in sets.items() if ("dB" in g) == noisy}
         if not part:
             continue
         w, thr, rejected = choose(part, args.max_false)
-        name = prefix + ("NOISY_" if noisy else "") + "MARGIN"
+        name = prefix + ("NOISY_" if noisy else "") + "MARGIN"  # noisy sets: the models adapted for noise
         print(f"{name}_WEIGHTS =", dict(zip(KEYS, w)))
         print(f"{name}_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
         for g, (ig, og) in part.items():
@@ -169,11 +178,16 @@ def main() -> int:
             print(f"{g}: dev {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions; out of grammar rejected "
                   f"{rejected[g]}/{len(og)} = {100 * rejected[g] / len(og):.1f} %, in grammar {false}/{len(ig)} = "
                   f"{100 * false / len(ig):.1f} %")
-    # the recogniser picks the margin by the input's estimated SNR: how many dev inputs it would misplace
-    snrs = [(("dB" in c["grammar"]), c["scores"].get("snr")) for c in dump if c["scores"]]
-    if any(s is not None for _, s in snrs):
-        wrong = sum(1 for noisy, s in snrs if s is not None and (s < NOISY_SNR) != noisy)
-        print(f"estimated SNR on the wrong side of NOISY_SNR ({NOISY_SNR:g} dB): {wrong} of {len(snrs)} dev inputs")
+            if noisy:  # what the shipped clean margin did on them
+                from knowbot.language import speech
+
+                cw = getattr(speech, prefix + "MARGIN_WEIGHTS")
+                co = getattr(speech, prefix + "MARGIN_OFFSET")
+                vec = [cw[k] for k in KEYS]
+                r = sum(1 for f in og if not f or np.dot(vec, f) < co)
+                fr = sum(1 for f in ig if not f or np.dot(vec, f) < co)
+                print(f"  with the shipped {prefix}MARGIN_*: out of grammar rejected {100 * r / len(og):.1f} %, "
+                      f"in grammar {100 * fr / len(ig):.1f} %")
     return 0
 
 

@@ -12,12 +12,14 @@ from it; with ``--snr clean`` the test commands and the enrollment are clean (``
     .venv/bin/python tools/noise_enrollment_dev.py [--copies 1 3 6] [--passes 1] [--voices en-us en-gb] [--models DIR]
     .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 1 2 3
     .venv/bin/python tools/noise_enrollment_dev.py --snr clean --passes 1 2
+    .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 2 --set gaussians=8   # other decoder settings
 
 Models are kept in ``--models`` (default /tmp/knowbot-noise-enrollment) and made again with ``--rebuild``.
 """
 from __future__ import annotations
 
 import argparse
+import json
 import time
 from pathlib import Path
 
@@ -40,7 +42,13 @@ def main() -> int:
     ap.add_argument("--snr", default="10", help="the SNR in dB (default 10), or clean")
     ap.add_argument("--models", type=Path, default=Path("/tmp/knowbot-noise-enrollment"))
     ap.add_argument("--rebuild", action="store_true")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a Recognizer setting to recognise with (a JSON value), e.g. --set word_penalty=0.05")
     args = ap.parse_args()
+    try:
+        settings = {k: json.loads(v) for k, v in (a.split("=", 1) for a in args.set)}
+    except ValueError:
+        ap.error(f"--set takes KEY=VALUE with a JSON value, not {args.set}")
     commands = load_corpus()
     lexicon = corpus_lexicon(commands)
     dev = [c for i, c in enumerate(commands) if i % 10 in (2, 7)]
@@ -61,7 +69,7 @@ def main() -> int:
             if args.rebuild or not (d / "knowbot-adaptation.json").exists():
                 enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, progress=False)
             made = time.perf_counter() - t0
-            rec = Recognizer(dict(grammars), model=d)
+            rec = Recognizer(dict(grammars), model=d, **settings)
             hyps, rejected = [], 0
             for c, x in zip(dev, tests):
                 rec.activate(c["context"])

@@ -233,7 +233,7 @@ def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = 
     if passes is None:
         passes = NOISE_PASSES if noise_db is not None else 1
     adapt(list(enrollment_recordings(voice, prompts, noise_db, copies=copies)), out_dir, voice=voice,
-          overwrite=True, passes=passes, progress=progress)
+          overwrite=True, passes=passes, noise_db=noise_db, progress=progress)
     return Path(out_dir)
 
 
@@ -364,7 +364,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
 
     from knowbot.language.adapt import tools_missing
     from knowbot.language.speech import (ADAPTED_MARGIN_WEIGHTS, ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET,
-                                         NOISY_MARGIN_WEIGHTS, NOISY_SNR, Recognizer, espeak_available)
+                                         Recognizer, espeak_available)
 
     if not espeak_available():
         raise KnowbotError("the rejection experiment needs espeak-ng: `apt-get install espeak-ng`")
@@ -402,15 +402,15 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
                      f"reading also heard with {NOISE_COPIES} draws of noise at 10 dB (other seeds than the tests'), "
                      f"adapted in {NOISE_PASSES} passes; "
                      "the margin is the adapted models' "
-                     "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; ADAPTED_NOISY_MARGIN_* for an input whose "
-                     f"estimated SNR is under {NOISY_SNR:g} dB)")
+                     "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; for the models adapted for noise "
+                     "ADAPTED_NOISY_MARGIN_*)")
     t_cpu = {"sample": 0.0, "command": 0.0}
     t_audio = {"sample": 0.0, "command": 0.0}
     dropped_all: dict[str, list[str]] = {}
     with tmp:
         for model, kws in models:
             weights = ADAPTED_MARGIN_WEIGHTS if model == "adapted" else None
-            noisy_weights = ADAPTED_NOISY_MARGIN_WEIGHTS if model == "adapted" else NOISY_MARGIN_WEIGHTS
+            noisy_weights = ADAPTED_NOISY_MARGIN_WEIGHTS if model == "adapted" else None
             for grammar, g_jsgf, sents, noises in (("sample", jsgf, sentences, (None, 10)),
                                                    ("command", big, big_sentences, (None,))):
                 cases: list[_Case] = []

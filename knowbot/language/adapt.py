@@ -71,7 +71,8 @@ class AdaptedModel:
     ``aligned`` (those bw could align with their text), their ``seconds`` of audio, and those
     ``ignored`` (their ids, ``u000`` for the first): bw could not align them, or their alignment
     stretched the text over far too much audio (:data:`MAX_FRAMES_PER_STATE`); ``passes``, the
-    alignment and re-estimation passes (MAP)."""
+    alignment and re-estimation passes (MAP); ``noise_db``, the SNR of the noise the model was adapted
+    for (None: clean)."""
 
     path: str
     method: str
@@ -82,6 +83,7 @@ class AdaptedModel:
     ignored: tuple[str, ...] = ()
     created: str = ""
     passes: int = 1
+    noise_db: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -292,7 +294,8 @@ def _parent_made(out: Path) -> Iterator[None]:
 
 def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, method: str = "map",
           base: str | os.PathLike | None = None, voice: str = "en-us", words: dict[str, str] | None = None,
-          overwrite: bool = False, passes: int = 1, progress: bool | str = True) -> AdaptedModel:
+          overwrite: bool = False, passes: int = 1, noise_db: float | None = None,
+          progress: bool | str = True) -> AdaptedModel:
     """Adapts an acoustic model to the speaker of ``recordings``.
 
     Args:
@@ -307,6 +310,10 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             re-estimates from the base model's prior, as an EM iteration of MAP. It pays on noisy
             recordings, which the base model aligns poorly (:data:`knowbot.experiments.speech.NOISE_PASSES`);
             each pass costs about as much as the first alignment.
+        noise_db: the recordings hold noise at about this SNR (dB; the noisy copies of
+            :func:`knowbot.experiments.speech.enrollment_recordings`), and the model will hear such noise.
+            Recorded in the manifest; the recogniser then judges out-of-grammar speech with the margin
+            chosen for noise (``ADAPTED_NOISY_MARGIN_*`` in :mod:`knowbot.language.speech`).
         words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
         overwrite: replace an adaptation already in ``out``.
         progress: show progress on stderr for long runs (a string gives the title).
@@ -327,6 +334,9 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         raise KnowbotError(f"passes must be a whole number 1..{MAX_PASSES}, not {passes!r}", field="passes")
     if passes > 1 and method != "map":
         raise KnowbotError(f"{passes} passes: only MAP adaptation takes more than one", field="passes")
+    if noise_db is not None and (isinstance(noise_db, bool) or not isinstance(noise_db, (int, float))
+                                 or not -30.0 <= noise_db <= 60.0):
+        raise KnowbotError(f"noise_db must be an SNR in dB, -30..60, or None, not {noise_db!r}", field="noise_db")
     base_dir = Path(base) if base is not None else default_model()
     _check_model(base_dir)
     out_dir = Path(out)
@@ -408,6 +418,11 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             transcription.write_text("".join(lines[k] + "\n" for k in keep))
             accum = work / "accum_kept"
             align(fileids, transcription, accum)
+        elif ignored and passes > 1:  # later passes align only what the first could
+            keep = [k for k, u in enumerate(ids) if u not in ignored]
+            fileids, transcription = work / "kept.fileids", work / "kept.transcription"
+            fileids.write_text("".join(ids[k] + "\n" for k in keep))
+            transcription.write_text("".join(lines[k] + "\n" for k in keep))
         if prog:
             prog.step("alignment")
 
@@ -429,7 +444,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
                         if (train / f).is_file():
                             shutil.copy(train / f, hmm / f)
                     accum = work / f"accum_pass{k}"
-                    align(fileids, transcription, accum, hmm)
+                    more = set(re.findall(r"(u\d{3,}) ignored", align(fileids, transcription, accum, hmm)))
+                    ignored = tuple(sorted(set(ignored) | more))
                     if prog:
                         prog.step(f"alignment, pass {k}")
                 _run([tools["map_adapt"], "-moddeffn", str(train / "mdef.txt"), "-ts2cbfn", ts2cb,
@@ -444,7 +460,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
                  work / "mllr.log")
         base_name = "default" if base is None else str(base_dir.resolve())
         model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
-                             round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes)
+                             round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes,
+                             None if noise_db is None else float(noise_db))
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -461,7 +478,7 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
         d = json.loads((p / MANIFEST).read_text())
         return AdaptedModel(str(p), d["method"], d["base"], int(d["utterances"]), int(d["aligned"]),
                             float(d["seconds"]), tuple(d.get("ignored", ())), d.get("created", ""),
-                            int(d.get("passes", 1)))
+                            int(d.get("passes", 1)), None if d.get("noise_db") is None else float(d["noise_db"]))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

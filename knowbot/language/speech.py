@@ -668,25 +668,16 @@ ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed
                                             "worst": 0.0}
 ADAPTED_MARGIN_OFFSET = -13.7
 
-# In noise the measurements separate differently again: the grammar path and the phone loop both fall,
-# and near misses score like commands. Below NOISY_SNR (estimated from the input: estimate_snr) the
-# recogniser takes its model's margin for noise. The adapted one was chosen by
+# A model adapted for noise (knowbot.language.adapt with ``noise_db``: the enrollment prompts clean plus
+# noisy copies) hears noisy speech, where the measurements separate differently again: the grammar path and
+# the phone loop both fall, and near misses score like commands. Chosen by
 # ``tools/calibrate_rejection.py --adapted DIR --noise-db 10`` on the sample grammar's dev sentences with
-# white noise at 10 dB, each voice recognised with its model adapted for noise (the enrollment prompts
-# clean plus NOISE_COPIES noisy copies, NOISE_PASSES passes): 98.0 % of out-of-grammar utterances rejected
-# with 3.8 % of in-grammar ones; with the clean margin the same dev sentences gave 77.0 % / 2.5 %.
-# pocketsphinx's own model's (``--noise-db 10`` without ``--adapted``, the audio denoised first as the
-# recogniser does): 73.0 % / 3.8 %, where its clean margin gave 74.0 % / 10.0 %. On those dev inputs the
-# estimated SNR put all 338 on the right side of NOISY_SNR.
+# white noise at 10 dB, each voice recognised with its model adapted for that noise (NOISE_COPIES copies,
+# NOISE_PASSES passes): 98.0 % of out-of-grammar utterances rejected with 3.8 % of in-grammar ones, where
+# ADAPTED_MARGIN_* rejected 77.0 % with 2.5 %.
 ADAPTED_NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -50.0, "words": 0.0,
                                                   "worst": 0.5}
 ADAPTED_NOISY_MARGIN_OFFSET = -56.0
-NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -100.0, "words": 0.5, "worst": 0.25}
-NOISY_MARGIN_OFFSET = -89.3
-NOISY_SNR = 20.0
-"""Estimated SNR (dB, :func:`estimate_snr`) below which an utterance is judged with the margin for noise.
-On espeak-ng commands the estimate reads 5 - 9 dB for white noise at 10 dB SNR, 15 - 19 at 20 dB, 30 at 30
-and 38 - 43 for clean speech under the recogniser's noise floor (``NOISE_FLOOR``)."""
 
 
 NOISE_FLOOR = 30.0
@@ -745,27 +736,6 @@ ADAPTED_LOOP_DOWNSAMPLING = 2
 """With a speaker adaptation the phone loop scores Gaussians on every other frame and reuses them in
 between: its scores are only the reference the margin compares the grammar path with, and with an
 adapted model's sharper scores the margin chosen on dev separates as well (``ADAPTED_MARGIN_OFFSET``)."""
-
-
-def estimate_snr(x: np.ndarray) -> float:
-    """The signal-to-noise ratio of 16 kHz samples in dB, estimated from their frame powers (25 ms
-    frames, 10 ms apart): the noise is the 10th percentile of the powers, the speech the mean power of the
-    frames within 30 dB of the loudest (the 95th percentile) less the noise. Clipped to -10..60 dB; 60 for
-    digital silence around the speech. It reads 2 - 4 dB low on white noise (quiet speech frames count as
-    speech), and is what :class:`Recognizer` picks the margin for noise by (``NOISY_SNR``)."""
-    hop, win = SAMPLE_RATE // 100, 400
-    f = np.asarray(x).astype(np.float64)
-    if len(f) < win:
-        return 60.0
-    n = (len(f) - win) // hop + 1
-    frames = np.lib.stride_tricks.sliding_window_view(f, win)[::hop][:n]
-    p = (frames ** 2).mean(axis=1)
-    noise = float(np.percentile(p, 10))
-    loud = p[p > np.percentile(p, 95) * 1e-3]
-    speech = float(loud.mean()) - noise if len(loud) else 0.0
-    if noise <= 0.0:
-        return 60.0
-    return float(np.clip(10.0 * np.log10(max(speech, 1e-12) / noise), -10.0, 60.0))
 
 
 def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
@@ -875,11 +845,9 @@ class Recognizer:
             by default.
         config: further pocketsphinx settings by name (``hmm``, ``dict``, ...).
 
-    The rejection margin's weights and offset are attributes: ``margin_weights`` and ``margin_offset``
-    for clean input, ``noisy_margin_weights`` and ``noisy_margin_offset`` for input whose estimated SNR
-    (:func:`estimate_snr`, in ``Recognition.scores["snr"]``) is under ``NOISY_SNR``; the model's
-    (``MARGIN_*``, ``NOISY_MARGIN_*``, or with a speaker adaptation ``ADAPTED_MARGIN_*`` and
-    ``ADAPTED_NOISY_MARGIN_*``) unless set.
+    The rejection margin's weights and offset are the attributes ``margin_weights`` and ``margin_offset``:
+    the model's (``MARGIN_*``; with a speaker adaptation ``ADAPTED_MARGIN_*``, or ``ADAPTED_NOISY_MARGIN_*``
+    when it was adapted for noise) unless set.
 
     Raises:
         KnowbotError: a bad grammar, a word that cannot be pronounced, bad settings.
@@ -946,15 +914,18 @@ class Recognizer:
                         fsgusealtpron=bool(alt_pronunciations), compallsen=True, pip=float(phone_penalty),
                         topn=int(gaussians), maxhmmpf=int(max_hmms))
         self.margin_weights, self.margin_offset = dict(MARGIN_WEIGHTS), MARGIN_OFFSET
-        self.noisy_margin_weights, self.noisy_margin_offset = dict(NOISY_MARGIN_WEIGHTS), NOISY_MARGIN_OFFSET
         if model is not None:
             from knowbot.language.adapt import model_settings
 
             settings.update(model_settings(model))
         if adapted:
-            self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
-            self.noisy_margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)
-            self.noisy_margin_offset = ADAPTED_NOISY_MARGIN_OFFSET
+            from knowbot.language.adapt import load_adapted
+
+            if load_adapted(model).noise_db is None:
+                self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
+            else:  # adapted for noise: it will hear noise
+                self.margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)
+                self.margin_offset = ADAPTED_NOISY_MARGIN_OFFSET
         self.denoise = (not adapted) if denoise is None else bool(denoise)
         settings.update(config)
         try:
@@ -1185,7 +1156,6 @@ class Recognizer:
                           "split the recording (recognize_stream, `knowbot listen --stream`)")
         if int(np.abs(x.astype(np.int32)).max()) < 64 or _speech_seconds(x) < 0.1:
             return reject("no speech (silence)")
-        snr = estimate_snr(x)
         if self.denoise:
             from knowbot.language.denoise import denoise
 
@@ -1208,7 +1178,6 @@ class Recognizer:
             self._decoder.activate_search(self._active)
         phone_segs = self._decode(x, PHONE_LOOP)[2] if self.phone_loop else []
         scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs, _loud_frames(x, nfr))
-        scores["snr"] = round(snr, 2)
         words = tuple(Word(w.text, w.start, w.end, round(s, 2)) for w, s in zip(words, word_scores))
         conf = self.confidence(scores)
         if conf < self.threshold:
@@ -1243,21 +1212,12 @@ class Recognizer:
         w = MARGIN_WEIGHTS if weights is None else weights
         return float(sum(w[k] * scores[k] for k in w))
 
-    def margin_for(self, scores: Mapping[str, float]) -> tuple[dict[str, float], float]:
-        """The weights and offset this recogniser judges ``scores`` with: its model's margin for noise
-        (``noisy_margin_weights``, ``noisy_margin_offset``) when the input's estimated SNR (``scores["snr"]``)
-        is below ``NOISY_SNR``, else its clean one (``margin_weights``, ``margin_offset``)."""
-        if scores.get("snr", 60.0) < NOISY_SNR:
-            return self.noisy_margin_weights, self.noisy_margin_offset
-        return self.margin_weights, self.margin_offset
-
     def confidence(self, scores: Mapping[str, float]) -> float:
         """Confidence 0..1 from the measurements: a logistic of the margin around the offset, with the
-        weights and offset of this recogniser's model for the input's noise (:meth:`margin_for`: the base
-        model's ``MARGIN_*`` or a speaker adaptation's ``ADAPTED_MARGIN_*``, and their ``*NOISY_MARGIN_*``
-        below ``NOISY_SNR``)."""
-        weights, offset = self.margin_for(scores)
-        z = (self.margin(scores, weights) - offset) / MARGIN_SCALE
+        weights and offset of this recogniser's model (``margin_weights``, ``margin_offset``: the base
+        model's ``MARGIN_*``, a speaker adaptation's ``ADAPTED_MARGIN_*``, one for noise's
+        ``ADAPTED_NOISY_MARGIN_*``)."""
+        z = (self.margin(scores, self.margin_weights) - self.margin_offset) / MARGIN_SCALE
         return 1.0 / (1.0 + math.exp(-max(-50.0, min(50.0, z))))
 
 

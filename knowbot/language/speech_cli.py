@@ -71,7 +71,7 @@ def register(sub: Any, parser_class: type) -> None:
     ad.add_argument("--noise-copies", type=int, metavar="N",
                     help="with --noise-db: noisy copies of every prompt, each its own noise (default 6)")
     ad.add_argument("--passes", type=int, metavar="N",
-                    help="MAP: alignment and re-estimation passes, 1..5 (default 2 with --noise-db, else 1); "
+                    help="MAP: alignment and re-estimation passes, 1..5 (default 2 with --noise-db and MAP, else 1); "
                          "each pass after the first aligns again with the model the one before made")
     ad.add_argument("--write-texts", metavar="RDIR",
                     help="with --prompts-list: write RDIR/NNN.txt for every prompt, to record NNN.wav next to it")
@@ -250,10 +250,11 @@ def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voic
     from knowbot.experiments.speech import NOISE_PASSES
     from knowbot.language.adapt import adapt
 
-    passes = args.passes if args.passes is not None else NOISE_PASSES if args.noise_db is not None else 1
+    noisy = args.noise_db is not None
+    passes = args.passes if args.passes is not None else NOISE_PASSES if noisy and args.method == "map" else 1
     try:
         return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
-                     passes=passes, progress=f"adapt {Path(args.out).name}")
+                     passes=passes, noise_db=args.noise_db, progress=f"adapt {Path(args.out).name}")
     except KnowbotError as e:  # adapt() names a recording by its index: say which one it is
         m = re.match(r"recording (\d+)", e.problem)
         if m is None or not int(m.group(1)) < len(names):

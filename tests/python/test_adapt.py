@@ -144,6 +144,7 @@ def test_map_adaptation_writes_a_model(gb_model):
     assert (m.method, m.utterances, m.aligned, m.ignored) == ("map", 40, 40, ())
     assert 90 < m.seconds < 160
     assert m.base == "default"  # pocketsphinx's model, wherever the venv is
+    assert (m.passes, m.noise_db) == (1, None)
     assert load_adapted(out) == m
     assert json.loads((out / MANIFEST).read_text()) == m.to_dict()
     assert model_settings(out) == {"hmm": str(out)}
@@ -159,16 +160,14 @@ def test_an_adaptation_has_its_own_defaults(gb_model):
     assert rec._decoder.config["topn"] == speech.GAUSSIANS == 4
     assert rec._loop.config["ds"] == speech.ADAPTED_LOOP_DOWNSAMPLING == 2
     assert (rec.margin_offset, rec.denoise) == (speech.ADAPTED_MARGIN_OFFSET, False)
-    assert (rec.noisy_margin_weights, rec.noisy_margin_offset) == (speech.ADAPTED_NOISY_MARGIN_WEIGHTS,
-                                                                   speech.ADAPTED_NOISY_MARGIN_OFFSET)
+    assert rec.margin_weights == speech.ADAPTED_MARGIN_WEIGHTS  # adapted on clean prompts
     mine = Recognizer({"commands": GRAMMAR}, model=out, gaussians=8, loop_downsampling=1, denoise=True)
     assert mine.margin_offset == speech.ADAPTED_MARGIN_OFFSET
     assert (mine._decoder.config["topn"], mine._loop.config["ds"], mine.denoise) == (8, 1, True)
     base = Recognizer({"commands": GRAMMAR})
     assert (base._decoder.config["topn"], base._loop.config["ds"], base.margin_offset, base.denoise) == \
         (speech.GAUSSIANS, speech.LOOP_DOWNSAMPLING, speech.MARGIN_OFFSET, True)
-    assert (base.noisy_margin_weights, base.noisy_margin_offset) == (speech.NOISY_MARGIN_WEIGHTS,
-                                                                     speech.NOISY_MARGIN_OFFSET)
+
 
 
 def _exact(model: Path | None, speak) -> list[str]:
@@ -257,6 +256,9 @@ def test_bad_arguments(tmp_path, speak):
             adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", passes=passes, progress=False)
     with pytest.raises(KnowbotError, match="2 passes: only MAP adaptation takes more than one"):
         adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", method="mllr", passes=2, progress=False)
+    for noise in ("10", 100, True):
+        with pytest.raises(KnowbotError, match=re.escape(f"noise_db must be an SNR in dB, -30..60, or None, not {noise!r}")):
+            adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", noise_db=noise, progress=False)
     assert not (tmp_path / "m").exists()
 
 
@@ -300,6 +302,10 @@ def test_a_short_text_for_long_audio_is_left_out(tmp_path, speak):
     recs = [(speak(PROMPTS[k]), PROMPTS[k]) for k in range(3)] + [(speak(PROMPTS[3]), "yes")]
     m = adapt(recs, tmp_path / "m", progress=False)
     assert (m.utterances, m.aligned, m.ignored) == (4, 3, ("u003",))
+    # a second pass aligns only what the first could
+    recs[3] = (speak(PROMPTS[3]), " ".join(PROMPTS[10:13]))  # far too long: bw ignores it
+    two = adapt(recs, tmp_path / "two", passes=2, progress=False)
+    assert (two.utterances, two.aligned, two.ignored, two.passes) == (4, 3, ("u003",), 2)
 
 
 def test_model_settings_bad_directories(tmp_path):
@@ -430,7 +436,17 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     doc = json.loads(capsys.readouterr().out)
     assert doc == load_adapted(out).to_dict()
     assert (doc["method"], doc["utterances"], doc["aligned"]) == ("map", 45, 45)  # 15 clean, 2 x 15 at 10 dB
-    assert doc["passes"] == 2  # NOISE_PASSES: adapted for noise
+    assert (doc["passes"], doc["noise_db"]) == (2, 10.0)  # NOISE_PASSES: adapted for noise
+    from knowbot.language import speech
+
+    # a model adapted for noise judges what it hears with the margin chosen for noise
+    assert (Recognizer(model=out).margin_weights, Recognizer(model=out).margin_offset) == \
+        (speech.ADAPTED_NOISY_MARGIN_WEIGHTS, speech.ADAPTED_NOISY_MARGIN_OFFSET)
+    mllr = tmp_path / "mllr"  # MLLR makes one pass whatever the noise
+    assert main(["adapt", "-o", str(mllr), "--voice", "en-us", "--prompts", str(prompts), "--noise-db", "10",
+                 "--noise-copies", "1", "--method", "mllr", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert (doc["method"], doc["passes"], doc["noise_db"], doc["aligned"]) == ("mllr", 1, 10.0, 30)
     assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts)]) == 2
     assert "already exists" in capsys.readouterr().err
     grammar, wav = tmp_path / "nav.jsgf", tmp_path / "cmd.wav"

@@ -366,37 +366,6 @@ def test_add_noise_snr():
 
 
 @needs_espeak
-def test_estimate_snr_tells_noisy_input_from_clean(say):
-    from knowbot.language import speech
-
-    x = say("bring the cup to the kitchen")
-    assert speech.estimate_snr(x) == 60.0  # espeak-ng's digital silence between words
-    est = {snr: [speech.estimate_snr(add_noise(x, snr, seed=k)) for k in range(3)] for snr in (5, 10, 20, 30)}
-    assert all(snr - 6 < e <= snr + 1 for snr, es in est.items() for e in es), est  # reads a few dB low
-    assert max(est[10]) < speech.NOISY_SNR < min(est[30])
-    under_floor = np.clip(x + np.random.default_rng(0).standard_normal(len(x)) * speech.NOISE_FLOOR, -32768, 32767)
-    assert speech.estimate_snr(under_floor) > 35
-    assert speech.estimate_snr(np.zeros(16000, np.int16)) == speech.estimate_snr(np.zeros(100, np.int16)) == 60.0
-
-
-@needs_espeak
-def test_noisy_input_is_judged_with_the_margin_for_noise(rec, say):
-    from knowbot.language import speech
-
-    clean = rec.recognize(say("go to the kitchen"), grammar="nav")
-    noisy = rec.recognize(add_noise(say("go to the kitchen"), 10, seed=5), grammar="nav")
-    assert clean.scores["snr"] > speech.NOISY_SNR > noisy.scores["snr"]
-    assert rec.margin_for(clean.scores) == (rec.margin_weights, rec.margin_offset)
-    assert rec.margin_for(noisy.scores) == (rec.noisy_margin_weights, rec.noisy_margin_offset)
-    assert rec.margin_for({k: v for k, v in noisy.scores.items() if k != "snr"})[1] == rec.margin_offset
-    # the confidence is the logistic of the margin the input's noise picks
-    mine = Recognizer({"nav": NAV})
-    mine.noisy_margin_offset = rec.noisy_margin_offset + 3 * speech.MARGIN_SCALE
-    assert mine.confidence(noisy.scores) < rec.confidence(noisy.scores)
-    assert mine.confidence(clean.scores) == rec.confidence(clean.scores)
-
-
-@needs_espeak
 def test_speech_run():
     res = speech_run(["go to the kitchen", "turn left"], NAV, voices=("en-us",), noise_db=(None, 10), progress=None)
     assert [(r.reference, r.voice, r.noise_db) for r in res] == [
