@@ -55,7 +55,10 @@ def main() -> int:
     grammars = {ctx: to_jsgf(lexicon, active_grammars([ctx] if ctx != "command" else []), name=ctx)
                 for ctx in sorted({c["context"] for c in dev})}
     refs = [" ".join(tokenize(c["text"])) for c in dev]
-    snr = None if args.snr == "clean" else float(args.snr)
+    try:
+        snr = None if args.snr == "clean" else float(args.snr)
+    except ValueError:
+        ap.error(f"--snr takes a number of dB or clean, not {args.snr!r}")
     runs = [(n, p) for n in (args.copies if snr is not None else [0]) for p in args.passes]
     print(f"{len(dev)} dev commands, " + ("clean" if snr is None else f"white noise at {snr:g} dB SNR")
           + "; WER, exact sentences, rejected")

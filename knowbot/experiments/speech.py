@@ -363,8 +363,8 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
     import tempfile
 
     from knowbot.language.adapt import tools_missing
-    from knowbot.language.speech import (ADAPTED_MARGIN_WEIGHTS, ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET,
-                                         Recognizer, espeak_available)
+    from knowbot.language.speech import (ADAPTED_MARGIN_OFFSET, ADAPTED_MARGIN_WEIGHTS, ADAPTED_NOISY_MARGIN_OFFSET,
+                                         ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET, Recognizer, espeak_available)
 
     if not espeak_available():
         raise KnowbotError("the rejection experiment needs espeak-ng: `apt-get install espeak-ng`")
@@ -435,6 +435,9 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
                         [{"text": c.text, "set": c.group, "voice": c.voice, "noise_db": c.noise_db,
                           **c.recognition.to_dict(), "scores": c.recognition.scores} for c in cases], indent=1))
     summary["margin offset (shipped)"] = MARGIN_OFFSET
+    if len(models) > 1:
+        summary["adapted margin offsets (shipped: clean, adapted for noise)"] = [ADAPTED_MARGIN_OFFSET,
+                                                                                ADAPTED_NOISY_MARGIN_OFFSET]
     for g in ("sample", "command"):
         summary[f"recognition CPU x real time, {g} grammar (both passes)"] = \
             round(t_cpu[g] / t_audio[g], 4) if t_audio[g] else None

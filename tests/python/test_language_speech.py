@@ -456,3 +456,29 @@ def test_without_the_phone_loop_scores_are_the_paths_own(say):
     assert alone.scores["glob"] == alone.scores["score"]          # nothing subtracted
     assert with_loop.scores["glob"] > with_loop.scores["score"]   # the phone loop scores below zero
     assert with_loop.scores["score"] == pytest.approx(alone.scores["score"])
+
+
+def test_rejection_summary_takes_the_noisy_rows_margin_for_their_oracle():
+    # the rejection experiment's summary of one grammar x model block, on made-up measurements: the clean
+    # rows' oracle threshold is of the clean margin, the noisy rows' of the margin for noise
+    from knowbot.experiments.speech import _block, _Case
+    from knowbot.language.speech import Recognition
+
+    def case(group, snr, glob, words, rejected=False):
+        scores = {"score": 0.0, "glob": glob, "absorbed": 0.0, "words": words, "worst": 0.0}
+        return _Case("go to the kitchen", group, "en-us", snr,
+                     Recognition("go to the kitchen", 0.9, rejected, (), 1.0, scores=scores))
+
+    clean_w = {"glob": 0.0, "words": 1.0}   # separates by "words"
+    noisy_w = {"glob": 1.0, "words": 0.0}   # separates by "glob"
+    cases = [case("in grammar", snr, g, w) for snr in (None, 10) for g, w in ((0, 10), (10, 0))] * 10
+    cases += [case("chit-chat", None, 10, -10, rejected=True)] * 10   # words low, glob high: clean margin rejects
+    cases += [case("chit-chat", 10, -10, 10)] * 10                    # glob low, words high: noisy margin rejects
+    summary: dict = {}
+    _block(cases, "sample", "adapted", [], summary, "", clean_w, noisy_w)
+    key = "OOG rejected % at the oracle threshold ({}; 5 % in-grammar rejected)"
+    assert summary[key.format("clean")] == 100.0 and summary[key.format("10 dB")] == 100.0
+    assert summary["OOG rejected % (clean)"] == 100.0 and summary["OOG rejected % (10 dB)"] == 0.0
+    summary = {}
+    _block(cases, "sample", "adapted", [], summary, "", clean_w, clean_w)  # the clean margin on the noisy rows
+    assert summary[key.format("10 dB")] == 0.0
