@@ -191,6 +191,7 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
     notes = [f"corpus: {len(cmds)} commands (knowbot/language/data/commands.yaml, tools/make_corpus.py)"]
     errors = [{"text": c["text"], "gold": c["frames"], "parsed": [f.to_dict() for f in fs]}
               for c, fs in text_items if recognition_scores([(c, fs)])["full command F1"] < 100]
+    misheard: list[dict[str, str]] = []
     if speech:
         try:
             from knowbot.experiments.speech import speech_run, wer  # the speech half (issue #5)
@@ -252,8 +253,11 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                     hyps = [hyp_of[i] for i in range(len(spoken))]
                     items = [(c, parse_text(h, c["context"])) for c, h in zip(spoken, hyps)]
                     s = recognition_scores(items)
-                    rows.append({"input": f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean")
-                                 + (", adapted" if model is not None else ""),
+                    label = f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean") \
+                        + (", adapted" if model is not None else "")
+                    misheard += [{"input": label, "context": c["context"], "said": " ".join(tokenize(c["text"])),
+                                  "heard": h} for c, h in zip(spoken, hyps) if h != " ".join(tokenize(c["text"]))]
+                    rows.append({"input": label,
                                  "WER": wer([c["text"] for c in spoken], hyps),
                                  **{k: s[k] for k in ("action precision", "action recall", "action F1",
                                                       "full command precision", "full command recall",
@@ -272,4 +276,6 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
         import json
 
         (out / "table-3.5-text-errors.json").write_text(json.dumps(errors, indent=1))
+        if misheard:  # every spoken command not heard word for word, by row
+            (out / "table-3.5-misheard.json").write_text(json.dumps(misheard, indent=1))
     return res

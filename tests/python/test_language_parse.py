@@ -167,6 +167,25 @@ def test_table_3_5_text(tmp_path):
     assert text["input"] == "text" and text["action F1"] >= 95 and text["full command F1"] >= 85
 
 
+def test_table_3_5_speech_lists_what_it_misheard(tmp_path):
+    import json
+
+    from knowbot.experiments.language import table_3_5
+    from knowbot.language.speech import espeak_available
+
+    if not espeak_available():
+        pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
+    r = table_3_5(tmp_path, tmp_path, limit=30, speech_every=10, adapted=False)  # 3 commands, 4 conditions
+    speech = {row["input"]: row["WER"] for row in r.rows if row["input"].startswith("speech")}
+    assert len(speech) == 4
+    path = tmp_path / "table-3.5-misheard.json"
+    misheard = json.loads(path.read_text()) if path.exists() else []
+    for m in misheard:
+        assert m["input"] in speech and m["said"] != m["heard"]
+    for row, w in speech.items():  # a row has misheard commands exactly when its WER is not 0
+        assert (w > 0) == any(m["input"] == row for m in misheard), (row, w, misheard)
+
+
 def test_generalises_to_blind_commands(p):
     """80 HuRIC-style commands annotated without looking at the grammar (tests/python/data)."""
     from collections import Counter
