@@ -212,7 +212,9 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
             spoken = cmds[::speech_every]
             notes.append(f"speech: every {speech_every}th command ({len(spoken)}), espeak-ng voices en-us and en-gb, "
                          "clean and with white noise at 10 dB SNR, recognised by pocketsphinx on the grammar of the "
-                         f"command's context restricted to the corpus's names ({len(small.entries)} names)")
+                         f"command's context restricted to the corpus's names ({len(small.entries)} names), "
+                         "with the voice as the speaker's accent (Recognizer(accent=voice): the grammar words also "
+                         "take espeak-ng's pronunciations in that voice, where they differ from the dictionary's)")
             conditions = [(voice, noise, None) for voice, noise in (("en-us", None), ("en-gb", None),
                                                                     ("en-us", 10), ("en-gb", 10))]
             from knowbot.language.adapt import tools_missing
@@ -239,7 +241,7 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                              f"{NOISE_PASSES} passes (the second aligns with the first's model)")
             with tmp:
                 for voice, noise, model in conditions:
-                    rec = Recognizer(grammars, **({"model": model} if model is not None else {}))
+                    rec = Recognizer(grammars, accent=voice, **({"model": model} if model is not None else {}))
                     hyp_of: dict[int, str] = {}
                     for ctx in contexts:
                         idx = [i for i, c in enumerate(spoken) if c["context"] == ctx]

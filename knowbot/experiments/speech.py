@@ -227,13 +227,14 @@ def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = 
                    passes: int | None = None, progress: bool | str = True) -> Path:
     """An acoustic model adapted (MAP) to espeak-ng's ``voice`` on :func:`enrollment_recordings`,
     written to ``out_dir`` (replaced), in ``passes`` passes (:data:`NOISE_PASSES` with ``noise_db``,
-    else 1). Returns the directory, for ``Recognizer(model=...)``."""
+    else 1), with the voice as its accent (``Recognizer`` takes its pronunciations). Returns the directory,
+    for ``Recognizer(model=...)``."""
     from knowbot.language.adapt import adapt
 
     if passes is None:
         passes = NOISE_PASSES if noise_db is not None else 1
     adapt(list(enrollment_recordings(voice, prompts, noise_db, copies=copies)), out_dir, voice=voice,
-          overwrite=True, passes=passes, noise_db=noise_db, progress=progress)
+          overwrite=True, passes=passes, noise_db=noise_db, accent=voice, progress=progress)
     return Path(out_dir)
 
 
@@ -383,9 +384,11 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
              "speech is espeak-ng's, voices en-us and en-gb, padded with 0.25 s of silence; noisy rows add white "
              "noise at 10 dB SNR (speech level over noise power)",
              f"command grammar ({len(big)} bytes of JSGF): the spoken corpus commands of the command context (every "
-             "5th of commands.yaml, as table-3.5 speaks them) and the same out-of-grammar sentences, clean"]
+             "5th of commands.yaml, as table-3.5 speaks them) and the same out-of-grammar sentences, clean",
+             "each voice is recognised with its accent (Recognizer(accent=voice): the grammar words also take "
+             "espeak-ng's pronunciations in that voice)"]
     models: list[tuple[str, dict[tuple[str, float | None], dict[str, Any]]]] = [
-        ("pocketsphinx", {(v, n): {} for v in VOICES for n in (None, 10)})]
+        ("pocketsphinx", {(v, n): {"accent": v} for v in VOICES for n in (None, 10)})]
     missing = tools_missing()
     tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
     if adapted and missing:

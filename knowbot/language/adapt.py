@@ -72,7 +72,8 @@ class AdaptedModel:
     ``ignored`` (their ids, ``u000`` for the first): bw could not align them, or their alignment
     stretched the text over far too much audio (:data:`MAX_FRAMES_PER_STATE`); ``passes``, the
     alignment and re-estimation passes (MAP); ``noise_db``, the SNR of the noise the model was adapted
-    for (None: clean)."""
+    for (None: clean); ``accent``, the speaker's accent as an espeak-ng voice (None: not given), which
+    the recogniser takes pronunciations from (``Recognizer(accent=...)``)."""
 
     path: str
     method: str
@@ -84,6 +85,7 @@ class AdaptedModel:
     created: str = ""
     passes: int = 1
     noise_db: float | None = None
+    accent: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -295,7 +297,7 @@ def _parent_made(out: Path) -> Iterator[None]:
 def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, method: str = "map",
           base: str | os.PathLike | None = None, voice: str = "en-us", words: dict[str, str] | None = None,
           overwrite: bool = False, passes: int = 1, noise_db: float | None = None,
-          progress: bool | str = True) -> AdaptedModel:
+          accent: str | None = None, progress: bool | str = True) -> AdaptedModel:
     """Adapts an acoustic model to the speaker of ``recordings``.
 
     Args:
@@ -314,6 +316,9 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             :func:`knowbot.experiments.speech.enrollment_recordings`), and the model will hear such noise.
             Recorded in the manifest; the recogniser then judges out-of-grammar speech with the margin
             chosen for noise (``ADAPTED_NOISY_MARGIN_*`` in :mod:`knowbot.language.speech`).
+        accent: the speaker's accent, an espeak-ng voice (``"en-gb"``), recorded in the manifest: a
+            recogniser on the model gives grammar words that accent's pronunciations too
+            (``Recognizer(accent=...)``). The alignment itself uses the dictionary's.
         words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
         overwrite: replace an adaptation already in ``out``.
         progress: show progress on stderr for long runs (a string gives the title).
@@ -337,6 +342,12 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     if noise_db is not None and (isinstance(noise_db, bool) or not isinstance(noise_db, (int, float))
                                  or not -30.0 <= noise_db <= 60.0):
         raise KnowbotError(f"noise_db must be an SNR in dB, -30..60, or None, not {noise_db!r}", field="noise_db")
+    if accent is not None and (not isinstance(accent, str) or not re.fullmatch(r"[A-Za-z0-9][\w.+\-]*", accent)):
+        raise KnowbotError(f"accent must be an espeak-ng voice name such as 'en-gb', not {accent!r}", field="accent")
+    if accent is not None:
+        from knowbot.language.speech import pronounce_many
+
+        pronounce_many(["a"], accent)  # a voice espeak-ng lacks: an error before the long work
     base_dir = Path(base) if base is not None else default_model()
     _check_model(base_dir)
     out_dir = Path(out)
@@ -461,7 +472,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         base_name = "default" if base is None else str(base_dir.resolve())
         model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
                              round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes,
-                             None if noise_db is None else float(noise_db))
+                             None if noise_db is None else float(noise_db), accent)
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -478,7 +489,8 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
         d = json.loads((p / MANIFEST).read_text())
         return AdaptedModel(str(p), d["method"], d["base"], int(d["utterances"]), int(d["aligned"]),
                             float(d["seconds"]), tuple(d.get("ignored", ())), d.get("created", ""),
-                            int(d.get("passes", 1)), None if d.get("noise_db") is None else float(d["noise_db"]))
+                            int(d.get("passes", 1)), None if d.get("noise_db") is None else float(d["noise_db"]),
+                            None if d.get("accent") is None else str(d["accent"]))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

@@ -14,7 +14,7 @@ from typing import Iterable
 
 from knowbot.language.grammar import GRAMMARS, MANNER as MANNER_WORDS, FrameRule, Grammar, Role
 from knowbot.language.lexicon import AREA, OBJECT, PERSON, STRUCTURE, Lexicon
-from knowbot.language.parse import ADJECTIVES, COLOURS, PRONOUNS
+from knowbot.language.parse import ADJECTIVES, COLOURS, POLITE as PARSER_POLITE, PRONOUNS
 
 _WORD = re.compile(r"^[a-z][a-z0-9'-]*$")
 # few determiners (no "these", "those", "some", ...): each one more lets the search swap short words;
@@ -37,8 +37,12 @@ PREPOSITION_VERBS = ("look",)
 """Lexical units that take no bare noun phrase: their object needs its preposition ("look for the keys",
 "look at the door", never "look the keys"; "look here" and "look there" still), where the rule's other
 units take it without ("find the keys", "watch the door")."""
-POLITE = ("please", "robot", "could you", "can you", "would you", "could you please", "can you please",
-          "robot please", "please robot")
+ADDRESS = ("hey robot", "robot", "hey", "ok", "okay", "so", "now", "please", "robot please", "please robot")
+"""How an utterance may open before the request itself ("hey robot", "now"), each alone or before one
+of :data:`REQUESTS` ("robot could you please ...")."""
+REQUESTS = tuple(" ".join(p) for p in PARSER_POLITE if " ".join(p) not in ADDRESS)
+"""The text parser's polite openings other than :data:`ADDRESS` ("could you please", "i want you to"):
+the speech grammar hears what the parser understands."""
 
 
 def _alt(items: Iterable[str], known: set[str] | None = None) -> str:
@@ -125,7 +129,9 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
             lines.append(f"<np_{key}> = {_np_body(cls, names)};")
         else:
             lines.append(f"<npalone_{key}> = {_np_body(cls, alone, 'alone')};")
-    lines.append(f"<polite> = {_alt(POLITE, known)};")
+    address, requests = _alt(ADDRESS, known), _alt(REQUESTS, known)
+    lines.append(f"<polite> = ({address} [{requests}]) | {requests};" if requests != "<VOID>" else
+                 f"<polite> = {address};")
     # pocketsphinx expands every rule reference: one attached phrase at the end of the utterance keeps
     # the grammar's network small ("go to the socket | near the emergency door")
     lines.append("public <utterance> = [<polite>] (" + " | ".join(bodies) + ") [<attach>] [please];")

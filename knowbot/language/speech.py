@@ -379,6 +379,51 @@ def pronounce(word: str, voice: str = "en-us") -> str:
     return " ".join(phones)
 
 
+def pronounce_many(words: Iterable[str], voice: str = "en-us") -> dict[str, str]:
+    """:func:`pronounce` for many words in one espeak-ng run (one word a line): word -> ARPAbet phones.
+    Words espeak-ng gives no phones for, or that are not words (:func:`pronounce`), are left out.
+
+    Raises:
+        KnowbotError: espeak-ng missing, or a voice it does not have.
+    """
+    todo = []
+    for w in dict.fromkeys(words):
+        try:
+            _check_word(w)
+        except KnowbotError:
+            continue
+        todo.append(w)
+    if not todo:
+        return {}
+    # espeak-ng reading its standard input without --stdin speaks it a line at a time: one output line a word
+    try:
+        r = subprocess.run([_espeak(), "-v", voice, "-q", "--ipa", "--sep=_"],
+                           input="\n".join(w.replace("-", " ") for w in todo).encode("utf-8"),
+                           capture_output=True, timeout=max(30.0, len(todo) / 20.0))
+    except subprocess.TimeoutExpired:
+        raise KnowbotError(f"espeak-ng took too long to pronounce {len(todo)} words", field="voice") from None
+    if r.returncode != 0:
+        msg = r.stderr.decode("utf-8", "replace").strip() or f"exit status {r.returncode}"
+        raise KnowbotError(f"espeak-ng failed: {msg}", field="voice" if "voice" in msg.lower() else None)
+    lines = [ln for ln in r.stdout.decode("utf-8", "replace").splitlines() if ln.strip()]
+    out: dict[str, str] = {}
+    if len(lines) != len(todo):  # the lines did not come out one a word: one run each
+        for w in todo:
+            try:
+                out[w] = pronounce(w, voice)
+            except KnowbotError:
+                pass
+        return out
+    for w, ln in zip(todo, lines):
+        try:
+            phones = ipa_to_arpabet(seg for tok in ln.split() for seg in tok.split("_"))
+        except KnowbotError:
+            continue
+        if phones:
+            out[w] = " ".join(phones)
+    return out
+
+
 _WORD_RE = re.compile(r"[^\W_](?:[\w'\-.]*[^\W_])?", re.UNICODE)
 
 
@@ -819,6 +864,13 @@ class Recognizer:
         margin_seconds: silence kept before the first and after the last loud frame (0.25 s);
             the rest is cut before decoding.
         voice: the espeak-ng voice used to derive pronunciations of new words.
+        accent: the speaker's accent, an espeak-ng voice (``"en-gb"``): each grammar word also takes
+            that voice's pronunciation where it differs from the dictionary's, which is General
+            American (CMUdict): "near" as N IY AH, "corridor" as K AA R IH D AO. The pronunciation is a
+            parallel arc of the grammar network, not a pocketsphinx alternative pronunciation, which
+            would bring the dictionary's others too ("the" as DH IY; see ``WORD_PENALTY``).
+            ``"model"`` (default): the accent recorded with the speaker adaptation in ``model``
+            (:func:`knowbot.language.adapt.adapt`), none for pocketsphinx's model; ``None``: none.
         network: how a JSGF grammar becomes the search's network: ``"minimal"`` (default), compiled
             by :func:`knowbot.language.fsg.compile_jsgf` into a minimal automaton without null
             transitions (grammars with weights or recursion fall back on pocketsphinx's conversion);
@@ -860,7 +912,7 @@ class Recognizer:
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
                  gaussians: int = GAUSSIANS, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
                  loop_downsampling: int | None = None, denoise: bool | None = None,
-                 model: str | os.PathLike | None = None, **config: Any) -> None:
+                 model: str | os.PathLike | None = None, accent: str | None = "model", **config: Any) -> None:
         from pocketsphinx import Decoder
 
         if network not in ("minimal", "pocketsphinx"):
@@ -927,6 +979,17 @@ class Recognizer:
                 self.margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)
                 self.margin_offset = ADAPTED_NOISY_MARGIN_OFFSET
         self.denoise = (not adapted) if denoise is None else bool(denoise)
+        if accent == "model":
+            from knowbot.language.adapt import load_adapted
+
+            accent = load_adapted(model).accent if adapted else None
+        if accent is not None:
+            if not isinstance(accent, str) or not re.fullmatch(r"[A-Za-z0-9][\w.+\-]*", accent):
+                raise KnowbotError(f"accent must be an espeak-ng voice name such as 'en-gb', not {accent!r}",
+                                   field="accent")
+            pronounce_many(["a"], accent)  # a voice espeak-ng lacks is an error now, not at the first grammar
+        self.accent = accent
+        self._variants: dict[str, tuple[str, ...]] = {}
         settings.update(config)
         try:
             self._decoder = Decoder(**settings)
@@ -998,13 +1061,24 @@ class Recognizer:
                 raise KnowbotError(f"grammar {name!r} uses the word {w!r}, which has no pronunciation: "
                                    f"{e.problem}; add it with add_word(word, phones)", field=name) from None
             added.append(w)
+        self._add_accent(words)
         graph = compile_jsgf(jsgf) if self.network == "minimal" else None
         try:
             if graph is not None:  # the grammar as a minimal automaton (see knowbot.language.fsg)
                 start, final, trans = graph.transitions(self.arc_weighting)
+                if any(self._variants.get(w) for w in words):  # the accent's pronunciations: parallel arcs
+                    trans = trans + [(a, b, p, v) for a, b, p, *w in trans if w for v in self._variants.get(w[0], ())]
                 self._decoder.add_fsg(name, self._decoder.create_fsg(name, start, final, trans))
             else:  # pocketsphinx's own conversion (weights, recursion, network="pocketsphinx")
-                self._decoder.add_jsgf_string(name, jsgf)
+                # it takes alternative pronunciations only all together: the accent's with the dictionary's
+                alt = self.accent is not None and any(self._variants.get(w) for w in words)
+                before = self._decoder.config["fsgusealtpron"]
+                if alt:
+                    self._decoder.config["fsgusealtpron"] = True
+                try:
+                    self._decoder.add_jsgf_string(name, jsgf)
+                finally:
+                    self._decoder.config["fsgusealtpron"] = before
         except (ValueError, RuntimeError) as e:
             raise KnowbotError(f"pocketsphinx rejects the grammar: {e}", field=name) from None
         self._grammars[name] = jsgf
@@ -1050,6 +1124,43 @@ class Recognizer:
             raise KnowbotError(f"no grammar {name!r} (known: {known})", field="grammar")
 
     # -- words --------------------------------------------------------------------------------------
+
+    def _add_accent(self, words: Iterable[str]) -> None:
+        """Gives each of ``words`` the accent's pronunciation (espeak-ng's, in :attr:`accent`) as a
+        dictionary alternative ``word(N)`` where it differs from the word's own; the grammar networks
+        then carry it as a parallel arc (:attr:`accent_variants`)."""
+        if self.accent is None:
+            return
+        todo = [w for w in dict.fromkeys(words) if w not in self._variants]
+        if not todo:
+            return
+        prons = pronounce_many(todo, self.accent)
+        for w in todo:
+            names: list[str] = []
+            p = prons.get(w)
+            have: list[str] = []
+            while p is not None and all(ph in ARPABET for ph in p.split()):
+                q = self._decoder.lookup_word(w if not have else f"{w}({len(have) + 1})")
+                if q is None:
+                    break
+                have.append(q)
+            if have and p != have[0]:
+                if p in have:  # one of the dictionary's own alternatives
+                    names.append(f"{w}({have.index(p) + 1})")
+                else:
+                    alt = f"{w}({len(have) + 1})"
+                    try:
+                        self._decoder.add_word(alt, p, False)
+                        names.append(alt)
+                    except RuntimeError:
+                        pass
+            self._variants[w] = tuple(names)
+
+    @property
+    def accent_variants(self) -> dict[str, str]:
+        """The accent's pronunciations given so far: word -> phones, for the words whose pronunciation
+        in the accent differs from the dictionary's (empty without an :attr:`accent`)."""
+        return {w: self._decoder.lookup_word(names[0]) for w, names in self._variants.items() if names}
 
     def pronunciation(self, word: str) -> str | None:
         """The word's phones in the dictionary, or None."""

@@ -35,6 +35,10 @@ def register(sub: Any, parser_class: type) -> None:
     li.add_argument("--no-denoise", dest="denoise", action="store_false", default=None,
                     help="do not take steady background noise out first (by default it is, with pocketsphinx's "
                          "model; an adapted --model does without)")
+    li.add_argument("--accent", metavar="VOICE",
+                    help="the speaker's accent as an espeak-ng voice (e.g. en-gb): grammar words also take its "
+                         "pronunciations (default: the --model adaptation's accent, none for pocketsphinx's model; "
+                         "none: no accent)")
     li.add_argument("--json", action="store_true", help='print {"text", "confidence", "rejected", "frames", ...}')
     li.set_defaults(func=_listen)
 
@@ -73,6 +77,10 @@ def register(sub: Any, parser_class: type) -> None:
     ad.add_argument("--passes", type=int, metavar="N",
                     help="MAP: alignment and re-estimation passes, 1..5 (default 2 with --noise-db and MAP, else 1); "
                          "each pass after the first aligns again with the model the one before made")
+    ad.add_argument("--accent", metavar="VOICE",
+                    help="the speaker's accent as an espeak-ng voice (e.g. en-gb), recorded with the model: "
+                         "knowbot listen --model DIR then gives grammar words its pronunciations too "
+                         "(default: the --voice for a synthetic speaker, none for --recordings)")
     ad.add_argument("--write-texts", metavar="RDIR",
                     help="with --prompts-list: write RDIR/NNN.txt for every prompt, to record NNN.wav next to it")
     ad.add_argument("--overwrite", action="store_true", help="replace an adaptation already in DIR")
@@ -127,7 +135,8 @@ def _listen(args: argparse.Namespace) -> int:
     from knowbot.language.speech import Recognizer
 
     jsgf, name = _grammar_text(args)
-    rec = Recognizer({name: jsgf}, threshold=args.threshold, model=args.model, denoise=args.denoise)
+    accent = "model" if args.accent is None else None if args.accent == "none" else args.accent
+    rec = Recognizer({name: jsgf}, threshold=args.threshold, model=args.model, denoise=args.denoise, accent=accent)
     results = list(rec.recognize_stream(args.wav)) if args.stream else [rec.recognize(args.wav)]
     docs = []
     for r in results:
@@ -201,7 +210,7 @@ def _adapt(args: argparse.Namespace) -> int:
     if args.prompts_list:
         for opt, given in (("-o", args.out), ("--noise-db", args.noise_db is not None),
                            ("--noise-copies", args.noise_copies is not None), ("--passes", args.passes is not None),
-                           ("--overwrite", args.overwrite)):
+                           ("--accent", args.accent is not None), ("--overwrite", args.overwrite)):
             if given:
                 raise KnowbotError(f"{opt} is not for --prompts-list", field=opt)
         return _prompts_list(enrollment_prompts(args.prompts), args)
@@ -222,7 +231,7 @@ def _adapt(args: argparse.Namespace) -> int:
             if given is not None:
                 raise KnowbotError(f"{opt} is for --voice (a synthetic speaker), not --recordings", field=opt)
         recordings, names = _recorded(Path(args.recordings))
-        voice = "en-us"
+        voice = args.accent if args.accent not in (None, "none") else "en-us"
     else:
         if args.noise_copies is not None and args.noise_db is None:
             raise KnowbotError("--noise-copies goes with --noise-db", field="--noise-copies")
@@ -253,8 +262,10 @@ def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voic
     noisy = args.noise_db is not None
     passes = args.passes if args.passes is not None else NOISE_PASSES if noisy and args.method == "map" else 1
     try:
+        accent = args.accent if args.accent is not None else args.voice
         return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
-                     passes=passes, noise_db=args.noise_db, progress=f"adapt {Path(args.out).name}")
+                     passes=passes, noise_db=args.noise_db, accent=None if accent == "none" else accent,
+                     progress=f"adapt {Path(args.out).name}")
     except KnowbotError as e:  # adapt() names a recording by its index: say which one it is
         m = re.match(r"recording (\d+)", e.problem)
         if m is None or not int(m.group(1)) < len(names):

@@ -144,7 +144,7 @@ def test_map_adaptation_writes_a_model(gb_model):
     assert (m.method, m.utterances, m.aligned, m.ignored) == ("map", 40, 40, ())
     assert 90 < m.seconds < 160
     assert m.base == "default"  # pocketsphinx's model, wherever the venv is
-    assert (m.passes, m.noise_db) == (1, None)
+    assert (m.passes, m.noise_db, m.accent) == (1, None, None)
     assert load_adapted(out) == m
     assert json.loads((out / MANIFEST).read_text()) == m.to_dict()
     assert model_settings(out) == {"hmm": str(out)}
@@ -159,7 +159,7 @@ def test_an_adaptation_has_its_own_defaults(gb_model):
     rec = Recognizer({"commands": GRAMMAR}, model=out)
     assert rec._decoder.config["topn"] == speech.GAUSSIANS == 4
     assert rec._loop.config["ds"] == speech.ADAPTED_LOOP_DOWNSAMPLING == 2
-    assert (rec.margin_offset, rec.denoise) == (speech.ADAPTED_MARGIN_OFFSET, False)
+    assert (rec.margin_offset, rec.denoise, rec.accent) == (speech.ADAPTED_MARGIN_OFFSET, False, None)
     assert rec.margin_weights == speech.ADAPTED_MARGIN_WEIGHTS  # adapted on clean prompts
     mine = Recognizer({"commands": GRAMMAR}, model=out, gaussians=8, loop_downsampling=1, denoise=True)
     assert mine.margin_offset == speech.ADAPTED_MARGIN_OFFSET
@@ -259,7 +259,23 @@ def test_bad_arguments(tmp_path, speak):
     for noise in ("10", 100, True):
         with pytest.raises(KnowbotError, match=re.escape(f"noise_db must be an SNR in dB, -30..60, or None, not {noise!r}")):
             adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", noise_db=noise, progress=False)
+    for accent in ("--x", "", 3):
+        with pytest.raises(KnowbotError, match="accent must be an espeak-ng voice name"):
+            adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", accent=accent, progress=False)
+    with pytest.raises(KnowbotError, match="voice does not exist"):
+        adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", accent="xx-nowhere", progress=False)
     assert not (tmp_path / "m").exists()
+
+
+def test_a_manifest_without_an_accent_has_none(gb_model, tmp_path):
+    """Adaptations made before the accent was recorded load with none."""
+    out, m = gb_model
+    old = tmp_path / "old"
+    old.mkdir()
+    doc = m.to_dict()
+    del doc["accent"]
+    (old / MANIFEST).write_text(json.dumps(doc))
+    assert load_adapted(old).accent is None
 
 
 @needs_tools
@@ -387,6 +403,8 @@ def test_cli_bad_input(tmp_path, capsys):
     assert "--noise-db is for --voice" in capsys.readouterr().err
     assert main(["adapt", "--prompts-list", "--passes", "2"]) == 2
     assert "--passes is not for --prompts-list" in capsys.readouterr().err
+    assert main(["adapt", "--prompts-list", "--accent", "en-gb"]) == 2
+    assert "--accent is not for --prompts-list" in capsys.readouterr().err
     with pytest.raises(SystemExit) as e:
         main(["adapt", "-o", str(out), "--voice", "en-us", "--method", "foo"])
     assert e.value.code == 2
@@ -417,6 +435,7 @@ def test_cli_recordings(tmp_path, capsys, speak):
     assert "on 4 of 5 utterances aligned" in line and "not aligned: 005.wav" in line
     assert f"knowbot listen X.wav --model {out}" in line
     assert load_adapted(out).ignored == ("u004",)
+    assert load_adapted(out).accent is None  # recordings have an accent only when the user gives one
 
 
 @needs_tools
@@ -437,6 +456,8 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     assert doc == load_adapted(out).to_dict()
     assert (doc["method"], doc["utterances"], doc["aligned"]) == ("map", 45, 45)  # 15 clean, 2 x 15 at 10 dB
     assert (doc["passes"], doc["noise_db"]) == (2, 10.0)  # NOISE_PASSES: adapted for noise
+    assert doc["accent"] == "en-us" == Recognizer(model=out).accent  # a synthetic speaker's accent is its voice
+    assert Recognizer(model=out, accent=None).accent is None
     from knowbot.language import speech
 
     # a model adapted for noise judges what it hears with the margin chosen for noise
@@ -447,6 +468,11 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
                  "--noise-copies", "1", "--method", "mllr", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert (doc["method"], doc["passes"], doc["noise_db"], doc["aligned"]) == ("mllr", 1, 10.0, 30)
+    gb = tmp_path / "accent"  # the accent the user gives, or none
+    for accent, recorded in (("en-gb", "en-gb"), ("none", None)):
+        assert main(["adapt", "-o", str(gb), "--voice", "en-us", "--prompts", str(prompts), "--method", "mllr",
+                     "--accent", accent, "--overwrite", "--json"]) == 0
+        assert json.loads(capsys.readouterr().out)["accent"] == recorded == load_adapted(gb).accent
     assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts)]) == 2
     assert "already exists" in capsys.readouterr().err
     grammar, wav = tmp_path / "nav.jsgf", tmp_path / "cmd.wav"

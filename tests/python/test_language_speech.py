@@ -13,7 +13,7 @@ from knowbot.cli import main
 from knowbot.errors import KnowbotError
 from knowbot.experiments.speech import add_noise, speech_run, wer
 from knowbot.language.speech import (Recognizer, espeak_available, ipa_to_arpabet, jsgf_words, load_audio, pronounce,
-                                     sound_device_available, speak, split_utterances, synthesize, voices)
+                                     pronounce_many, sound_device_available, speak, split_utterances, synthesize, voices)
 
 needs_espeak = pytest.mark.skipif(not espeak_available(),
                                   reason="espeak-ng is not installed (apt-get install espeak-ng): these tests "
@@ -151,6 +151,71 @@ def test_pronounce_maps_espeak_to_arpabet():
     assert ipa_to_arpabet(["tʃ", "ˈɜː", "tʃ"]) == ["CH", "ER", "CH"]
     with pytest.raises(KnowbotError, match="no ARPAbet phone"):
         ipa_to_arpabet(["ǃ"])
+
+
+@needs_espeak
+def test_pronounce_many_is_pronounce_in_one_run():
+    words = ["corridor", "near", "kitchen", "fire-extinguisher", "let's", "quokka"]
+    for voice in ("en-us", "en-gb"):
+        assert pronounce_many(words + ["'s", "two words", ""], voice) == {w: pronounce(w, voice) for w in words}
+    assert pronounce_many(["near"], "en-gb") == {"near": "N IY AH"}  # non-rhotic
+    assert pronounce_many([], "en-gb") == {}
+    with pytest.raises(KnowbotError, match="voice does not exist"):
+        pronounce_many(["near"], "xx-nowhere")
+
+
+@needs_espeak
+def test_an_accent_adds_its_pronunciations_as_parallel_arcs(say):
+    """The dictionary's pronunciation of "zibbo" is made that of "kitchen": without an accent, espeak-ng's
+    "go to the zibbo" (Z IH B OW) is heard as the grammar's other name "zebra"; the accent gives "zibbo" the
+    voice's own pronunciation beside the dictionary's, and it is heard, as "zibbo", not "zibbo(2)"."""
+    grammar = "#JSGF V1.0; grammar g; public <c> = go to the (zibbo | zebra);"
+    heard = {}
+    for accent in (None, "en-us"):
+        r = Recognizer(accent=accent, threshold=0.0)
+        r.add_word("zibbo", "K IH CH AH N")
+        r.add_grammar("g", grammar)
+        assert r.accent == accent and r.pronunciation("zibbo") == "K IH CH AH N"  # the dictionary's stays
+        out = r.recognize(say("go to the zibbo"))
+        heard[accent] = out.text
+        if accent:
+            assert r.accent_variants["zibbo"] == pronounce("zibbo") != "K IH CH AH N"
+            assert "go" not in r.accent_variants  # the same in the dictionary: no second arc
+            assert [w.text for w in out.words] == ["go", "to", "the", "zibbo"]
+        else:
+            assert r.accent_variants == {}
+    assert heard == {None: "go to the zebra", "en-us": "go to the zibbo"}
+
+
+@needs_espeak
+def test_accent_settings():
+    assert Recognizer().accent is None  # pocketsphinx's model has none
+    r = Recognizer({"nav": NAV}, accent="en-gb")
+    assert r.accent_variants["corridor"] == pronounce("corridor", "en-gb")
+    assert "kitchen" not in r.accent_variants  # K IH CH AH N in both
+    for bad in ("--x", "", 3, "en gb"):
+        with pytest.raises(KnowbotError, match="accent must be an espeak-ng voice name"):
+            Recognizer(accent=bad)
+    with pytest.raises(KnowbotError, match="voice does not exist"):
+        Recognizer(accent="xx-nowhere")
+    # pocketsphinx's own conversion (a weighted grammar) takes the accent with the dictionary's alternatives,
+    # for that grammar only
+    w = Recognizer(accent="en-gb", threshold=0.0)
+    w.add_grammar("weighted", "#JSGF V1.0; grammar w; public <c> = go to the (/2/ corridor | /1/ kitchen);")
+    assert w._decoder.config["fsgusealtpron"] is False
+    assert w.recognize(synthesize("go to the corridor", voice="en-gb")).text == "go to the corridor"
+
+
+@needs_espeak
+def test_cli_listen_accent(tmp_path, capsys):
+    (tmp_path / "g.jsgf").write_text(NAV)
+    synthesize("go to the corridor", tmp_path / "c.wav", voice="en-gb")
+    for accent in ("en-gb", "none"):
+        assert main(["listen", str(tmp_path / "c.wav"), "--jsgf", str(tmp_path / "g.jsgf"), "--accent", accent,
+                     "--threshold", "0", "--json"]) == 0
+        assert json.loads(capsys.readouterr().out)["text"] == "go to the corridor"
+    assert main(["listen", str(tmp_path / "c.wav"), "--jsgf", str(tmp_path / "g.jsgf"), "--accent", "xx-no"]) == 2
+    assert "voice does not exist" in capsys.readouterr().err
 
 
 # -- out-of-grammar rejection (its own test: a grammar search forces everything onto the grammar) ---
