@@ -13,6 +13,8 @@ from it; with ``--snr clean`` the test commands and the enrollment are clean (``
     .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 1 2 3
     .venv/bin/python tools/noise_enrollment_dev.py --snr clean --passes 1 2
     .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 2 --set gaussians=8   # other decoder settings
+    .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 2 --set accent=null   # no accent
+    .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 2 --set 'accent="voice"'   # each voice's own
 
 Models are kept in ``--models`` (default /tmp/knowbot-noise-enrollment) and made again with ``--rebuild``.
 """
@@ -72,7 +74,8 @@ def main() -> int:
             if args.rebuild or not (d / "knowbot-adaptation.json").exists():
                 enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, progress=False)
             made = time.perf_counter() - t0
-            rec = Recognizer(dict(grammars), model=d, **settings)
+            rec = Recognizer(dict(grammars), model=d,
+                             **{k: (v if k == "accent" and x == "voice" else x) for k, x in settings.items()})
             hyps, rejected = [], 0
             for c, x in zip(dev, tests):
                 rec.activate(c["context"])

@@ -8,6 +8,9 @@ knowbot/language/speech.py come from it; its speeds are CPU time over audio time
 compare them within one run (bench/bench_speech.py is the benchmark).
 
     .venv/bin/python tools/search_settings_dev.py '{"shipped": {}, "t8": {"gaussians": 8}}' [--models DIR]
+    .venv/bin/python tools/search_settings_dev.py '{"no accent": {"accent": null}, "accent": {"accent": "voice"}}'
+
+``"accent": "voice"`` recognises each voice with itself as the accent (``Recognizer(accent=...)``).
 """
 from __future__ import annotations
 
@@ -53,7 +56,8 @@ def main() -> int:
         for which in args.which.split(","):
             for v in VOICES:
                 extra = {} if which == "base" else {"model": models[v]}
-                rec = Recognizer(dict(small), **kw, **extra)
+                mine = {k: (v if k == "accent" and x == "voice" else x) for k, x in kw.items()}
+                rec = Recognizer(dict(small), **mine, **extra)
                 refs, hyps, cpu, secs = [], [], 0.0, 0.0
                 for c in dev:
                     rec.activate(c["context"])
@@ -63,7 +67,7 @@ def main() -> int:
                     secs += r.seconds
                     refs.append(" ".join(tokenize(c["text"])))
                     hyps.append(r.text)
-                rec = Recognizer({"commands": big}, **kw, **extra)
+                rec = Recognizer({"commands": big}, **mine, **extra)
                 on_big = [c for c in dev if c["context"] == "command" and rec.accepts(c["text"])]
                 right = rejected = 0
                 cpu2 = secs2 = 0.0
