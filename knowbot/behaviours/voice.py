@@ -144,7 +144,8 @@ class VoiceChannel:
         pad = np.zeros(int(ENROLL_PAD_SECONDS * 16000), np.int16)
         recordings = [(np.concatenate([pad, np.asarray(synthesize(t, voice=self.user_voice)), pad]), t)
                       for t in texts]
-        model = adapt(recordings, out_dir, voice=self.recognizer.voice, overwrite=overwrite,
+        # the simulated user speaks with an espeak-ng voice: its accent, as `knowbot adapt --voice` records it
+        model = adapt(recordings, out_dir, voice=self.recognizer.voice, overwrite=overwrite, accent=self.user_voice,
                       progress="enroll" if progress is True else progress)
         self.use_model(model.path)
         if done:

@@ -120,6 +120,8 @@ def test_enrollment_adapts_the_recogniser_and_keeps_its_grammars(voiced, tmp_pat
     e = voiced.enroll(tmp_path / "model", enrollment_prompts()[:25], progress=False)
     assert voiced.recognizer.model == str(tmp_path / "model") == e.model.path
     assert load_adapted(tmp_path / "model").aligned == 25 == e.prompts
+    # the simulated user's voice is its accent, as `knowbot adapt --voice` records it
+    assert load_adapted(tmp_path / "model").accent == voiced.user_voice == voiced.recognizer.accent
     assert e.robot == [ENROLL_REQUEST, ENROLL_DONE]
     assert (tmp_path / "enroll_request_1.wav").is_file() and (tmp_path / "enroll_done_1.wav").is_file()
     # the grammars it had are still there, and still cached by their names
