@@ -15,6 +15,7 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
     .venv/bin/python tools/calibrate_rejection.py [--max-false 0.04] [--grammars sample,commands] [--json cases.json]
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled   # ADAPTED_MARGIN_OFFSET
     .venv/bin/python tools/calibrate_rejection.py --set loop_downsampling=2  # with other Recognizer settings
+    .venv/bin/python tools/calibrate_rejection.py --set 'accent="voice"'  # each voice with its accent
     .venv/bin/python tools/calibrate_rejection.py --from-json cases.json [--adapted x]  # choose again, no recognition
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
@@ -149,8 +150,11 @@ def main() -> int:
         jsgf, sentences = dev_sets(which)
         cases = []
         use = models if snr is None else noisy_models
-        for voices, kw in ([((v,), {"model": use[v]}) for v in VOICES] if use else [(VOICES, {})]):
-            rec = Recognizer({"commands": jsgf}, **kw, **settings)
+        # --set 'accent="voice"': each voice heard with itself as the accent, so one recogniser a voice
+        apart = use or settings.get("accent") == "voice"
+        for voices, kw in ([((v,), {"model": use[v]} if use else {}) for v in VOICES] if apart else [(VOICES, {})]):
+            mine = {k: (voices[0] if k == "accent" and x == "voice" else x) for k, x in settings.items()}
+            rec = Recognizer({"commands": jsgf}, **kw, **mine)
             cases += run_cases(rec, sentences, "dev", voices, (snr,), seed=DEV_NOISE_SEED,
                                progress=f"calibrate {which}{'' if snr is None else f' {snr:g} dB'}")[0]
         if snr is not None:
