@@ -130,9 +130,10 @@ def main() -> int:
         def model(voice: str, d: Path, noise_db: float | None = None) -> Path:
             if args.reuse and (d / MANIFEST).is_file():  # only one made as the experiments make it
                 m = load_adapted(d)
-                if (m.noise_db, m.passes) == (noise_db, NOISE_PASSES if noise_db is not None else 1):
+                if (m.noise_db, m.passes, m.accent) == (noise_db, NOISE_PASSES if noise_db is not None else 1, voice):
                     return d
-                print(f"{d}: adapted with other settings ({m.passes} passes, noise {m.noise_db}): made again")
+                print(f"{d}: adapted with other settings ({m.passes} passes, noise {m.noise_db}, accent {m.accent}): "
+                      "made again")
             return enrolled_model(voice, d, noise_db=noise_db)
 
         models = {v: model(v, Path(args.adapted) / v) for v in VOICES}

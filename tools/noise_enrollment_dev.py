@@ -27,6 +27,7 @@ from pathlib import Path
 
 from knowbot.experiments.language import corpus_lexicon, load_corpus
 from knowbot.experiments.speech import _utterance_audio, add_noise, enrolled_model, wer
+from knowbot.language.adapt import load_adapted
 from knowbot.language.grammar import active_grammars
 from knowbot.language.jsgf import to_jsgf
 from knowbot.language.parse import tokenize
@@ -71,7 +72,8 @@ def main() -> int:
         for n, p in runs:
             d = args.models / ((f"{v}-clean" if snr is None else f"{v}-{snr:g}dB-x{n}") + ("" if p == 1 else f"-p{p}"))
             t0 = time.perf_counter()
-            if args.rebuild or not (d / "knowbot-adaptation.json").exists():
+            # a model made before the adaptation recorded its accent is made again, as the experiments make it
+            if args.rebuild or not (d / "knowbot-adaptation.json").exists() or load_adapted(d).accent != v:
                 enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, progress=False)
             made = time.perf_counter() - t0
             rec = Recognizer(dict(grammars), model=d,

@@ -23,6 +23,7 @@ import numpy as np
 
 from knowbot.experiments.language import load_corpus
 from knowbot.experiments.speech import PAD_SECONDS, command_grammar, enrolled_model, wer
+from knowbot.language.adapt import load_adapted
 from knowbot.language.grammar import active_grammars
 from knowbot.language.jsgf import to_jsgf
 from knowbot.language.parse import tokenize
@@ -51,7 +52,9 @@ def main() -> int:
     if "adapted" in args.which:
         for v in VOICES:
             d = Path(args.models) / v
-            models[v] = d if (d / "knowbot-adaptation.json").exists() else enrolled_model(v, d, progress=False)
+            # a model made before the adaptation recorded its accent is made again, as the experiments make it
+            fresh = (d / "knowbot-adaptation.json").exists() and load_adapted(d).accent == v
+            models[v] = d if fresh else enrolled_model(v, d, progress=False)
     for label, kw in settings.items():
         for which in args.which.split(","):
             for v in VOICES:

@@ -318,7 +318,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             chosen for noise (``ADAPTED_NOISY_MARGIN_*`` in :mod:`knowbot.language.speech`).
         accent: the speaker's accent, an espeak-ng voice (``"en-gb"``), recorded in the manifest: a
             recogniser on the model gives grammar words that accent's pronunciations too
-            (``Recognizer(accent=...)``). The alignment itself uses the dictionary's.
+            (``Recognizer(accent=...)``). The alignment itself uses the dictionary's pronunciations
+            (``voice``'s for words it lacks).
         words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
         overwrite: replace an adaptation already in ``out``.
         progress: show progress on stderr for long runs (a string gives the title).
@@ -342,12 +343,14 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     if noise_db is not None and (isinstance(noise_db, bool) or not isinstance(noise_db, (int, float))
                                  or not -30.0 <= noise_db <= 60.0):
         raise KnowbotError(f"noise_db must be an SNR in dB, -30..60, or None, not {noise_db!r}", field="noise_db")
-    if accent is not None and (not isinstance(accent, str) or not re.fullmatch(r"[A-Za-z0-9][\w.+\-]*", accent)):
-        raise KnowbotError(f"accent must be an espeak-ng voice name such as 'en-gb', not {accent!r}", field="accent")
     if accent is not None:
-        from knowbot.language.speech import pronounce_many
+        from knowbot.language.speech import check_voice, pronounce_many
 
-        pronounce_many(["a"], accent)  # a voice espeak-ng lacks: an error before the long work
+        check_voice(accent, "accent")
+        try:  # a voice espeak-ng lacks: an error before the long work
+            pronounce_many(["a"], accent)
+        except KnowbotError as e:
+            raise KnowbotError(f"accent {accent!r}: {e.problem}", field="accent") from None
     base_dir = Path(base) if base is not None else default_model()
     _check_model(base_dir)
     out_dir = Path(out)

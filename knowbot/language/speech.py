@@ -209,10 +209,17 @@ def voices(language: str | None = None, variants: bool = False) -> list[Voice]:
     return found
 
 
-def _espeak_args(voice: str, speed: int, pitch: int | None) -> list[str]:
+def check_voice(voice: Any, field: str = "voice") -> str:
+    """``voice`` if it has the form of an espeak-ng voice name (``en-gb``, ``en-us+f3``, ``gmw/en-GB-x-rp``),
+    else KnowbotError naming ``field``. Whether espeak-ng has the voice is for espeak-ng to say."""
     if not isinstance(voice, str) or not re.fullmatch(r"[A-Za-z0-9_\-/]+(\+[A-Za-z0-9_\-]+)?", voice):
         raise KnowbotError(f"not a voice name: {voice!r} (e.g. en-us, en-gb, en-us+f3; see `knowbot say "
-                           "--list-voices`)", field="voice")
+                           "--list-voices`)", field=field)
+    return voice
+
+
+def _espeak_args(voice: str, speed: int, pitch: int | None) -> list[str]:
+    check_voice(voice)
     if not 80 <= int(speed) <= 450:
         raise KnowbotError(f"speed must be 80..450 words per minute, not {speed}", field="speed")
     args = ["-v", voice, "-s", str(int(speed))]
@@ -979,16 +986,20 @@ class Recognizer:
                 self.margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)
                 self.margin_offset = ADAPTED_NOISY_MARGIN_OFFSET
         self.denoise = (not adapted) if denoise is None else bool(denoise)
+        where = ""
         if accent == "model":
             from knowbot.language.adapt import load_adapted
 
             accent = load_adapted(model).accent if adapted else None
+            where = " (the speaker adaptation's accent)"
         if accent is not None:
-            if not isinstance(accent, str) or not re.fullmatch(r"[A-Za-z0-9][\w.+\-]*", accent):
-                raise KnowbotError(f"accent must be an espeak-ng voice name such as 'en-gb', not {accent!r}",
-                                   field="accent")
-            pronounce_many(["a"], accent)  # a voice espeak-ng lacks is an error now, not at the first grammar
-        self.accent = accent
+            check_voice(accent, "accent")
+            try:  # a voice espeak-ng lacks is an error now, not at the first grammar
+                pronounce_many(["a"], accent)
+            except KnowbotError as e:
+                raise KnowbotError(f"accent {accent!r}{where}: {e.problem}; accent=None hears without one",
+                                   field="accent") from None
+        self._accent = accent
         self._variants: dict[str, tuple[str, ...]] = {}
         settings.update(config)
         try:
@@ -1071,7 +1082,7 @@ class Recognizer:
                 self._decoder.add_fsg(name, self._decoder.create_fsg(name, start, final, trans))
             else:  # pocketsphinx's own conversion (weights, recursion, network="pocketsphinx")
                 # it takes alternative pronunciations only all together: the accent's with the dictionary's
-                alt = self.accent is not None and any(self._variants.get(w) for w in words)
+                alt = any(self._variants.get(w) for w in words)
                 before = self._decoder.config["fsgusealtpron"]
                 if alt:
                     self._decoder.config["fsgusealtpron"] = True
@@ -1129,12 +1140,12 @@ class Recognizer:
         """Gives each of ``words`` the accent's pronunciation (espeak-ng's, in :attr:`accent`) as a
         dictionary alternative ``word(N)`` where it differs from the word's own; the grammar networks
         then carry it as a parallel arc (:attr:`accent_variants`)."""
-        if self.accent is None:
+        if self._accent is None:
             return
         todo = [w for w in dict.fromkeys(words) if w not in self._variants]
         if not todo:
             return
-        prons = pronounce_many(todo, self.accent)
+        prons = pronounce_many(todo, self._accent)
         for w in todo:
             names: list[str] = []
             p = prons.get(w)
@@ -1157,9 +1168,15 @@ class Recognizer:
             self._variants[w] = tuple(names)
 
     @property
+    def accent(self) -> str | None:
+        """The speaker's accent (an espeak-ng voice), or None; fixed when the recogniser is made."""
+        return self._accent
+
+    @property
     def accent_variants(self) -> dict[str, str]:
         """The accent's pronunciations given so far: word -> phones, for the words whose pronunciation
-        in the accent differs from the dictionary's (empty without an :attr:`accent`)."""
+        in the accent differs from the one the grammars use (the dictionary's first; it may be another of
+        the dictionary's, as "garage" G ER AA ZH's second). Empty without an :attr:`accent`."""
         return {w: self._decoder.lookup_word(names[0]) for w, names in self._variants.items() if names}
 
     def pronunciation(self, word: str) -> str | None:

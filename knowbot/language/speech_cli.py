@@ -78,7 +78,8 @@ def register(sub: Any, parser_class: type) -> None:
                     help="MAP: alignment and re-estimation passes, 1..5 (default 2 with --noise-db and MAP, else 1); "
                          "each pass after the first aligns again with the model the one before made")
     ad.add_argument("--accent", metavar="VOICE",
-                    help="the speaker's accent as an espeak-ng voice (e.g. en-gb), recorded with the model: "
+                    help="the speaker's accent as an espeak-ng voice (e.g. en-gb), recorded with the model (with "
+                         "--recordings it also pronounces the words the dictionary lacks): "
                          "knowbot listen --model DIR then gives grammar words its pronunciations too "
                          "(default: the --voice for a synthetic speaker, none for --recordings)")
     ad.add_argument("--write-texts", metavar="RDIR",

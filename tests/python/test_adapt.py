@@ -259,23 +259,23 @@ def test_bad_arguments(tmp_path, speak):
     for noise in ("10", 100, True):
         with pytest.raises(KnowbotError, match=re.escape(f"noise_db must be an SNR in dB, -30..60, or None, not {noise!r}")):
             adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", noise_db=noise, progress=False)
-    for accent in ("--x", "", 3):
-        with pytest.raises(KnowbotError, match="accent must be an espeak-ng voice name"):
+    for accent in ("en gb", "", 3):
+        with pytest.raises(KnowbotError, match="not a voice name") as e:
             adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", accent=accent, progress=False)
-    with pytest.raises(KnowbotError, match="voice does not exist"):
+        assert e.value.field == "accent"
+    with pytest.raises(KnowbotError, match="accent 'xx-nowhere': .*voice does not exist"):
         adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", accent="xx-nowhere", progress=False)
     assert not (tmp_path / "m").exists()
 
 
-def test_a_manifest_without_an_accent_has_none(gb_model, tmp_path):
+def test_a_manifest_without_an_accent_has_none(tmp_path):
     """Adaptations made before the accent was recorded load with none."""
-    out, m = gb_model
-    old = tmp_path / "old"
-    old.mkdir()
-    doc = m.to_dict()
+    doc = AdaptedModel(str(tmp_path), "map", "default", 3, 3, 9.5, accent="en-gb").to_dict()
+    (tmp_path / MANIFEST).write_text(json.dumps(doc))
+    assert load_adapted(tmp_path).accent == "en-gb"
     del doc["accent"]
-    (old / MANIFEST).write_text(json.dumps(doc))
-    assert load_adapted(old).accent is None
+    (tmp_path / MANIFEST).write_text(json.dumps(doc))
+    assert load_adapted(tmp_path).accent is None
 
 
 @needs_tools

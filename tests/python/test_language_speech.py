@@ -193,27 +193,36 @@ def test_accent_settings():
     r = Recognizer({"nav": NAV}, accent="en-gb")
     assert r.accent_variants["corridor"] == pronounce("corridor", "en-gb")
     assert "kitchen" not in r.accent_variants  # K IH CH AH N in both
-    for bad in ("--x", "", 3, "en gb"):
-        with pytest.raises(KnowbotError, match="accent must be an espeak-ng voice name"):
+    for bad in ("", 3, "en gb", "en-gb;x"):
+        with pytest.raises(KnowbotError, match="not a voice name") as e:
             Recognizer(accent=bad)
-    with pytest.raises(KnowbotError, match="voice does not exist"):
+        assert e.value.field == "accent"
+    with pytest.raises(KnowbotError, match="accent 'xx-nowhere': .*voice does not exist.*accent=None") as e:
         Recognizer(accent="xx-nowhere")
+    assert e.value.field == "accent"
+    assert Recognizer(accent="gmw/en-GB-x-rp").accent == "gmw/en-GB-x-rp"  # a voice file's name
     # pocketsphinx's own conversion (a weighted grammar) takes the accent with the dictionary's alternatives,
-    # for that grammar only
-    w = Recognizer(accent="en-gb", threshold=0.0)
-    w.add_grammar("weighted", "#JSGF V1.0; grammar w; public <c> = go to the (/2/ corridor | /1/ kitchen);")
-    assert w._decoder.config["fsgusealtpron"] is False
-    assert w.recognize(synthesize("go to the corridor", voice="en-gb")).text == "go to the corridor"
+    # for that grammar only: en-gb's "go to the corridor" is rejected without the accent, heard with it
+    heard = {}
+    for accent in (None, "en-gb"):
+        w = Recognizer(accent=accent)
+        w.add_grammar("weighted", "#JSGF V1.0; grammar w; public <c> = go to the (/2/ corridor | /1/ kitchen);")
+        assert w._decoder.config["fsgusealtpron"] is False
+        out = w.recognize(synthesize("go to the corridor", voice="en-gb"))
+        heard[accent] = (out.text, out.rejected)
+    assert heard == {None: ("go to the corridor", True), "en-gb": ("go to the corridor", False)}
 
 
 @needs_espeak
 def test_cli_listen_accent(tmp_path, capsys):
     (tmp_path / "g.jsgf").write_text(NAV)
     synthesize("go to the corridor", tmp_path / "c.wav", voice="en-gb")
-    for accent in ("en-gb", "none"):
+    # en-gb's "corridor" is far from the dictionary's K AO R AH D ER: rejected without the accent (exit 1)
+    for accent, rc, rejected in (("en-gb", 0, False), ("none", 1, True)):
         assert main(["listen", str(tmp_path / "c.wav"), "--jsgf", str(tmp_path / "g.jsgf"), "--accent", accent,
-                     "--threshold", "0", "--json"]) == 0
-        assert json.loads(capsys.readouterr().out)["text"] == "go to the corridor"
+                     "--json"]) == rc
+        doc = json.loads(capsys.readouterr().out)
+        assert (doc["text"], doc["rejected"]) == ("go to the corridor", rejected)
     assert main(["listen", str(tmp_path / "c.wav"), "--jsgf", str(tmp_path / "g.jsgf"), "--accent", "xx-no"]) == 2
     assert "voice does not exist" in capsys.readouterr().err
 
