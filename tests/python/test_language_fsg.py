@@ -249,3 +249,20 @@ def test_minimal_network_is_faster_on_the_command_grammar():
         cpu[net], text[net] = time.process_time() - c0, out.text
     assert text["minimal"] == "find the fire extinguisher near the emergency door"
     assert cpu["minimal"] * 2 < cpu["pocketsphinx"], cpu  # measured: about 4 x faster
+
+
+def test_corpus_commands_are_in_the_speech_grammar():
+    """table-3.5 hears each corpus command on its context's speech grammar: a command outside it can never
+    be heard word for word. The grammar opens with what the text parser skips ("hey robot", "now", "i want
+    you to"); the one left has a Ground before its Sought_entity, an order the speech grammar does not take."""
+    from knowbot.experiments.language import corpus_lexicon, load_corpus
+    from knowbot.language.grammar import active_grammars
+    from knowbot.language.jsgf import to_jsgf
+    from knowbot.language.parse import tokenize
+
+    commands = load_corpus()
+    lexicon = corpus_lexicon(commands)
+    graphs = {ctx: compile_jsgf(to_jsgf(lexicon, active_grammars([ctx] if ctx != "command" else []), name=ctx))
+              for ctx in {c["context"] for c in commands}}
+    outside = [c["text"] for c in commands if not graphs[c["context"]].accepts(" ".join(tokenize(c["text"])))]
+    assert outside == ["search in the office for the laptop"]
