@@ -27,7 +27,7 @@ from knowbot.language.adapt import load_adapted
 from knowbot.language.grammar import active_grammars
 from knowbot.language.jsgf import to_jsgf
 from knowbot.language.parse import tokenize
-from knowbot.language.speech import Recognizer, synthesize
+from knowbot.language.speech import Recognizer, jsgf_words, synthesize
 from knowbot.experiments.language import corpus_lexicon
 
 VOICES = ("en-us", "en-gb")
@@ -61,6 +61,10 @@ def main() -> int:
                 extra = {} if which == "base" else {"model": models[v]}
                 mine = {k: (v if k == "accent" and x == "voice" else x) for k, x in kw.items()}
                 rec = Recognizer(dict(small), **mine, **extra)
+                if rec.accent:
+                    words = set().union(*(jsgf_words(j, n) for n, j in small.items()))
+                    print(f"{label:12s} {which:7s} {v}: the accent {rec.accent} gave {len(rec.accent_variants)} of the "
+                          f"{len(words)} words of table-3.5's grammars another pronunciation", flush=True)
                 refs, hyps, cpu, secs = [], [], 0.0, 0.0
                 for c in dev:
                     rec.activate(c["context"])
