@@ -45,6 +45,7 @@ def main() -> int:
     ap.add_argument("--snr", default="10", help="the SNR in dB (default 10), or clean")
     ap.add_argument("--models", type=Path, default=Path("/tmp/knowbot-noise-enrollment"))
     ap.add_argument("--rebuild", action="store_true")
+    ap.add_argument("--show", action="store_true", help="print every command not heard word for word")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a Recognizer setting to recognise with (a JSON value), e.g. --set word_penalty=0.05")
     args = ap.parse_args()
@@ -72,8 +73,10 @@ def main() -> int:
         for n, p in runs:
             d = args.models / ((f"{v}-clean" if snr is None else f"{v}-{snr:g}dB-x{n}") + ("" if p == 1 else f"-p{p}"))
             t0 = time.perf_counter()
-            # a model made before the adaptation recorded its accent is made again, as the experiments make it
-            if args.rebuild or not (d / "knowbot-adaptation.json").exists() or load_adapted(d).accent != v:
+            # a model made before the adaptation recorded its accent, or aligned with it, is made again, as
+            # the experiments make it
+            if args.rebuild or not (d / "knowbot-adaptation.json").exists() or load_adapted(d).accent != v \
+                    or load_adapted(d).accent_words is None:
                 enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, progress=False)
             made = time.perf_counter() - t0
             rec = Recognizer(dict(grammars), model=d,
@@ -85,6 +88,10 @@ def main() -> int:
                 hyps.append(r.text)
                 rejected += r.rejected
             exact = sum(a == b for a, b in zip(refs, hyps))
+            if args.show:
+                for a, b in zip(refs, hyps):
+                    if a != b:
+                        print(f"    said  {a}\n    heard {b}")
             what = "clean" if snr is None else f"{n} noisy cop{'y' if n == 1 else 'ies'}"
             print(f"{v}  {what}, {p} pass{'' if p == 1 else 'es'}:  WER {wer(refs, hyps):.3f}  exact {exact}/{len(dev)}"
                   f"  rejected {rejected}  (model made in {made:.0f} s)", flush=True)

@@ -53,7 +53,8 @@ def main() -> int:
         for v in VOICES:
             d = Path(args.models) / v
             # a model made before the adaptation recorded its accent is made again, as the experiments make it
-            fresh = (d / "knowbot-adaptation.json").exists() and load_adapted(d).accent == v
+            fresh = (d / "knowbot-adaptation.json").exists() and load_adapted(d).accent == v \
+                and load_adapted(d).accent_words is not None
             models[v] = d if fresh else enrolled_model(v, d, progress=False)
     for label, kw in settings.items():
         for which in args.which.split(","):

@@ -73,7 +73,9 @@ class AdaptedModel:
     stretched the text over far too much audio (:data:`MAX_FRAMES_PER_STATE`); ``passes``, the
     alignment and re-estimation passes (MAP); ``noise_db``, the SNR of the noise the model was adapted
     for (None: clean); ``accent``, the speaker's accent as an espeak-ng voice (None: not given), which
-    the recogniser takes pronunciations from (``Recognizer(accent=...)``)."""
+    the recogniser takes pronunciations from (``Recognizer(accent=...)``); ``accent_words``, how many
+    words of the recordings were aligned with the accent's pronunciation instead of the dictionary's
+    (None: made before the alignment took the accent's, or no accent)."""
 
     path: str
     method: str
@@ -86,6 +88,7 @@ class AdaptedModel:
     passes: int = 1
     noise_db: float | None = None
     accent: str | None = None
+    accent_words: int | None = None
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -263,8 +266,13 @@ def _words(text: str, index: int) -> list[str]:
     return words
 
 
-def _dictionary(words: set[str], voice: str, extra: dict[str, str]) -> dict[str, str]:
-    from knowbot.language.speech import pronounce
+def _dictionary(words: set[str], voice: str, extra: dict[str, str],
+                accent: str | None = None) -> tuple[dict[str, str], int]:
+    """The training dictionary: each word's phones. A word of the dictionary takes its pronunciation in
+    the speaker's ``accent`` (espeak-ng's, where it has one in the model's phones), or else the
+    dictionary's first; a word it lacks takes ``extra``'s, or the accent's, or ``voice``'s letter-to-sound
+    rules. Also returns how many words took the accent's pronunciation where the dictionary has another."""
+    from knowbot.language.speech import ARPABET, pronounce, pronounce_many
 
     known: dict[str, str] = {}
     with open(default_dictionary(), encoding="utf-8") as fh:
@@ -272,9 +280,15 @@ def _dictionary(words: set[str], voice: str, extra: dict[str, str]) -> dict[str,
             w, _, phones = line.partition(" ")
             if w in words and w not in known:
                 known[w] = phones.strip()
+    changed = 0
+    if accent is not None:
+        for w, p in pronounce_many(sorted(words - extra.keys()), accent).items():
+            if all(ph in ARPABET for ph in p.split()):
+                changed += w in known and known[w] != p
+                known[w] = p
     for w in sorted(words - known.keys()):
         known[w] = extra.get(w) or pronounce(w, voice)
-    return known
+    return known, changed
 
 
 @contextlib.contextmanager
@@ -318,8 +332,10 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             chosen for noise (``ADAPTED_NOISY_MARGIN_*`` in :mod:`knowbot.language.speech`).
         accent: the speaker's accent, an espeak-ng voice (``"en-gb"``), recorded in the manifest: a
             recogniser on the model gives grammar words that accent's pronunciations too
-            (``Recognizer(accent=...)``). The alignment itself uses the dictionary's pronunciations
-            (``voice``'s for words it lacks).
+            (``Recognizer(accent=...)``). The alignment uses them too: each word is aligned with its
+            pronunciation in the accent where espeak-ng has one, so the model learns the speaker's sounds
+            on the phones the speaker says (without an accent: the dictionary's, ``voice``'s for words it
+            lacks).
         words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
         overwrite: replace an adaptation already in ``out``.
         progress: show progress on stderr for long runs (a string gives the title).
@@ -390,7 +406,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
                 prog.step(uid)
         (work / "train.fileids").write_text("\n".join(ids) + "\n")
         (work / "train.transcription").write_text("\n".join(lines) + "\n")
-        pron = _dictionary(vocab, voice, {k.lower(): v for k, v in (words or {}).items()})
+        pron, accent_words = _dictionary(vocab, voice, {k.lower(): v for k, v in (words or {}).items()}, accent)
         (work / "train.dict").write_text("".join(f"{w} {p}\n" for w, p in sorted(pron.items())))
 
         params = feat_params(base_dir)
@@ -475,7 +491,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         base_name = "default" if base is None else str(base_dir.resolve())
         model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
                              round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes,
-                             None if noise_db is None else float(noise_db), accent)
+                             None if noise_db is None else float(noise_db), accent,
+                             None if accent is None else accent_words)
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -493,7 +510,8 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
         return AdaptedModel(str(p), d["method"], d["base"], int(d["utterances"]), int(d["aligned"]),
                             float(d["seconds"]), tuple(d.get("ignored", ())), d.get("created", ""),
                             int(d.get("passes", 1)), None if d.get("noise_db") is None else float(d["noise_db"]),
-                            None if d.get("accent") is None else str(d["accent"]))
+                            None if d.get("accent") is None else str(d["accent"]),
+                            None if d.get("accent_words") is None else int(d["accent_words"]))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

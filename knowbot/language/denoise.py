@@ -88,13 +88,3 @@ def denoise(x: np.ndarray, sample_rate: int = 16000, *, gain_floor: float | None
     _, y = istft(spec * gain, fs=sample_rate, window="hann", nperseg=nperseg, noverlap=nperseg - hop)
     y = y[:n] if len(y) >= n else np.concatenate([y, np.zeros(n - len(y))])
     return np.clip(np.round(y), -32768, 32767).astype(np.int16)
-
-
-ALPHA = 0.98
-"""The decision-directed weight of the previous frame's clean-speech estimate (Ephraim and Malah's 0.98)."""
-GAIN_FLOOR = 0.3
-"""The Wiener gain's floor (0.3, -10.5 dB): the noise is lowered, not removed, which keeps speech's weak
-parts and avoids musical noise. With 0.1 (-20 dB) the dev WER at 10 dB was the same but the recogniser
-rejected many more in-grammar commands (adapted: 21 and 34 of 156 against 7 and 8)."""
-NO_OP_DBFS = 55.0
-"""Input whose quietest 32 ms blocks average under -NO_OP_DBFS dBFS is left as it is (nothing to remove)."""

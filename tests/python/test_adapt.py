@@ -276,6 +276,26 @@ def test_a_manifest_without_an_accent_has_none(tmp_path):
     del doc["accent"]
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
     assert load_adapted(tmp_path).accent is None
+    assert load_adapted(tmp_path).accent_words is None  # nor the words aligned with the accent
+
+
+@needs_espeak
+def test_the_alignment_takes_the_accents_pronunciations():
+    """With an accent, a word is aligned with its pronunciation in the accent (espeak-ng's), where the
+    dictionary's first is another; the speaker's own pronunciations of words the dictionary lacks stay."""
+    from knowbot.language.adapt import _dictionary
+    from knowbot.language.speech import pronounce
+
+    words = {"corridor", "near", "office", "the", "zibbo"}
+    own = {"zibbo": "Z IH B OW", "office": "OW F IH S"}  # "office" is in the dictionary: the speaker's is unused
+    plain, none = _dictionary(words, "en-us", own)
+    assert (plain["corridor"], plain["near"], plain["office"], plain["zibbo"], none) == \
+        ("K AO R AH D ER", "N IH R", "AO F IH S", "Z IH B OW", 0)
+    gb, changed = _dictionary(words, "en-us", own, accent="en-gb")
+    assert gb["corridor"] == pronounce("corridor", "en-gb") != plain["corridor"]  # non-rhotic
+    assert gb["near"] == pronounce("near", "en-gb") != plain["near"]
+    assert gb["zibbo"] == "Z IH B OW"
+    assert changed == sum(gb[w] != plain[w] for w in words) >= 2
 
 
 @needs_tools
@@ -472,7 +492,10 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     for accent, recorded in (("en-gb", "en-gb"), ("none", None)):
         assert main(["adapt", "-o", str(gb), "--voice", "en-us", "--prompts", str(prompts), "--method", "mllr",
                      "--accent", accent, "--overwrite", "--json"]) == 0
-        assert json.loads(capsys.readouterr().out)["accent"] == recorded == load_adapted(gb).accent
+        doc = json.loads(capsys.readouterr().out)
+        assert doc["accent"] == recorded == load_adapted(gb).accent
+        # the prompts' words aligned with the accent's pronunciations: some of them differ from the dictionary's
+        assert (doc["accent_words"] > 0) if recorded else doc["accent_words"] is None
     assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts)]) == 2
     assert "already exists" in capsys.readouterr().err
     grammar, wav = tmp_path / "nav.jsgf", tmp_path / "cmd.wav"
