@@ -73,10 +73,10 @@ def main() -> int:
         for n, p in runs:
             d = args.models / ((f"{v}-clean" if snr is None else f"{v}-{snr:g}dB-x{n}") + ("" if p == 1 else f"-p{p}"))
             t0 = time.perf_counter()
-            # a model made before the adaptation recorded its accent, or aligned with it, is made again, as
-            # the experiments make it
+            # a model made before the adaptation recorded its accent, aligned with it or denoised noisy
+            # recordings is made again, as the experiments make it
             if args.rebuild or not (d / "knowbot-adaptation.json").exists() or load_adapted(d).accent != v \
-                    or load_adapted(d).accent_words is None:
+                    or load_adapted(d).accent_words is None or load_adapted(d).denoised != (snr is not None):
                 enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, progress=False)
             made = time.perf_counter() - t0
             rec = Recognizer(dict(grammars), model=d,

@@ -227,8 +227,9 @@ def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = 
                    passes: int | None = None, progress: bool | str = True) -> Path:
     """An acoustic model adapted (MAP) to espeak-ng's ``voice`` on :func:`enrollment_recordings`,
     written to ``out_dir`` (replaced), in ``passes`` passes (:data:`NOISE_PASSES` with ``noise_db``,
-    else 1), with the voice as its accent (``Recognizer`` takes its pronunciations). Returns the directory,
-    for ``Recognizer(model=...)``."""
+    else 1), with the voice as its accent (``Recognizer`` takes its pronunciations); with ``noise_db``
+    the recordings are denoised (``adapt``'s default), and so is what a recogniser on it hears. Returns
+    the directory, for ``Recognizer(model=...)``."""
     from knowbot.language.adapt import adapt
 
     if passes is None:

@@ -75,7 +75,9 @@ class AdaptedModel:
     for (None: clean); ``accent``, the speaker's accent as an espeak-ng voice (None: not given), which
     the recogniser takes pronunciations from (``Recognizer(accent=...)``); ``accent_words``, how many
     words of the recordings were aligned with the accent's pronunciation instead of the dictionary's
-    (None: made before the alignment took the accent's, or no accent)."""
+    (None: made before the alignment took the accent's, or no accent); ``denoised``, the recordings went
+    through :func:`knowbot.language.denoise.denoise` first, and the recogniser denoises what it hears with
+    the model too."""
 
     path: str
     method: str
@@ -89,6 +91,7 @@ class AdaptedModel:
     noise_db: float | None = None
     accent: str | None = None
     accent_words: int | None = None
+    denoised: bool = False
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -311,7 +314,8 @@ def _parent_made(out: Path) -> Iterator[None]:
 def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, method: str = "map",
           base: str | os.PathLike | None = None, voice: str = "en-us", words: dict[str, str] | None = None,
           overwrite: bool = False, passes: int = 1, noise_db: float | None = None,
-          accent: str | None = None, progress: bool | str = True) -> AdaptedModel:
+          accent: str | None = None, denoise: bool | None = None,
+          progress: bool | str = True) -> AdaptedModel:
     """Adapts an acoustic model to the speaker of ``recordings``.
 
     Args:
@@ -336,6 +340,12 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             pronunciation in the accent where espeak-ng has one, so the model learns the speaker's sounds
             on the phones the speaker says (without an accent: the dictionary's, ``voice``'s for words it
             lacks).
+        denoise: take steady noise out of the recordings first (:func:`knowbot.language.denoise.denoise`,
+            the Wiener filter the recogniser puts before pocketsphinx's own model), recorded in the
+            manifest: a recogniser on the model then denoises what it hears too, so the model learns
+            what it will hear. None (the default): when ``noise_db`` is given. On the dev commands at
+            10 dB (``tools/noise_enrollment_dev.py --copies 6 --passes 2``) it took the WER en-us /
+            en-gb from 0.041 / 0.025 to 0.037 / 0.012; clean recordings pass through it unchanged.
         words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
         overwrite: replace an adaptation already in ``out``.
         progress: show progress on stderr for long runs (a string gives the title).
@@ -348,6 +358,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             index), a text that is not words, the tools missing, ``out`` already an adaptation, no
             recording aligned with its text. Nothing is left in ``out`` when it fails.
     """
+    from knowbot.language.denoise import denoise as denoise_audio
     from knowbot.language.speech import SAMPLE_RATE, load_audio, prepare_audio, write_wav
 
     if method not in METHODS:
@@ -359,6 +370,10 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     if noise_db is not None and (isinstance(noise_db, bool) or not isinstance(noise_db, (int, float))
                                  or not -30.0 <= noise_db <= 60.0):
         raise KnowbotError(f"noise_db must be an SNR in dB, -30..60, or None, not {noise_db!r}", field="noise_db")
+    if denoise is None:
+        denoise = noise_db is not None
+    elif not isinstance(denoise, bool):
+        raise KnowbotError(f"denoise must be True, False or None, not {denoise!r}", field="denoise")
     if accent is not None:
         from knowbot.language.speech import check_voice, pronounce_many
 
@@ -393,6 +408,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
                 x = load_audio(audio)
             except KnowbotError as e:
                 raise KnowbotError(f"recording {i}: {e}", field="recordings") from None
+            if denoise and len(x):
+                x = denoise_audio(x)
             prepared = prepare_audio(x) if len(x) else None
             if prepared is None or not int(np.abs(prepared[0].astype(np.int32)).max()) >= 64:
                 raise KnowbotError(f"recording {i} ({text!r}) holds no speech", field="recordings")
@@ -492,7 +509,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
                              round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes,
                              None if noise_db is None else float(noise_db), accent,
-                             None if accent is None else accent_words)
+                             None if accent is None else accent_words, bool(denoise))
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -511,7 +528,8 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
                             float(d["seconds"]), tuple(d.get("ignored", ())), d.get("created", ""),
                             int(d.get("passes", 1)), None if d.get("noise_db") is None else float(d["noise_db"]),
                             None if d.get("accent") is None else str(d["accent"]),
-                            None if d.get("accent_words") is None else int(d["accent_words"]))
+                            None if d.get("accent_words") is None else int(d["accent_words"]),
+                            bool(d.get("denoised", False)))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

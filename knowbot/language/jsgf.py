@@ -37,6 +37,10 @@ PREPOSITION_VERBS = ("look",)
 """Lexical units that take no bare noun phrase: their object needs its preposition ("look for the keys",
 "look at the door", never "look the keys"; "look here" and "look there" still), where the rule's other
 units take it without ("find the keys", "watch the door")."""
+SPELLINGS = {"memorise": "memorize", "recognise": "recognize"}
+"""Spellings of one word that the ear cannot tell apart: the speech grammar keeps only the dictionary's
+(American) one, so the recogniser has no tie to break between them (it heard "memorize" as "memorise"
+as often as not); the text parser takes both."""
 ADDRESS = ("hey robot", "robot", "hey", "ok", "okay", "so", "now", "please", "robot please", "please robot")
 """How an utterance may open before the request itself ("hey robot", "now"), each alone or before one
 of :data:`REQUESTS` ("robot could you please ...")."""
@@ -95,6 +99,8 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
     variants = []
     for rule in rules:
         lus = [lu for lu in rule.lus if lu]
+        lus = [lu for lu in lus if not any(SPELLINGS.get(w) and lu.replace(w, SPELLINGS[w]) in lus
+                                           for w in lu.split())]
         strict = [lu for lu in lus if lu in PREPOSITION_VERBS] if any(r.kind == "np|pp" for r in rule.roles) else []
         if strict and len(strict) < len(lus):
             variants += [(rule, [lu for lu in lus if lu not in strict], False), (rule, strict, True)]

@@ -892,8 +892,9 @@ class Recognizer:
             pass scores every frame.
         denoise: take steady background noise out of the audio first
             (:func:`knowbot.language.denoise.denoise`; clean audio passes unchanged). Default: with
-            pocketsphinx's model, not with a speaker adaptation (adapted on noisy enrollment copies, it
-            gained nothing from it).
+            pocketsphinx's model, and with a speaker adaptation made on denoised recordings (its
+            manifest's ``denoised``: ``adapt(..., denoise=True)``, the default for noisy ones), not with
+            other adaptations (one adapted on raw noisy enrollment copies gained nothing from it).
         phone_loop: also decode each utterance with an unconstrained phone loop and measure the
             grammar's words against it (default). Without it the scores are relative to each frame's
             best senone only: one pass instead of two and as good on clean development sentences, but
@@ -985,7 +986,11 @@ class Recognizer:
             else:  # adapted for noise: it will hear noise
                 self.margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)
                 self.margin_offset = ADAPTED_NOISY_MARGIN_OFFSET
-        self.denoise = (not adapted) if denoise is None else bool(denoise)
+        if denoise is None:  # pocketsphinx's model, or an adaptation made on denoised recordings
+            from knowbot.language.adapt import load_adapted
+
+            denoise = not adapted or load_adapted(model).denoised
+        self.denoise = bool(denoise)
         where = ""
         if accent == "model":
             from knowbot.language.adapt import load_adapted

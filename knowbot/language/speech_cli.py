@@ -82,6 +82,9 @@ def register(sub: Any, parser_class: type) -> None:
                          "--recordings it also pronounces the words the dictionary lacks): "
                          "knowbot listen --model DIR then gives grammar words its pronunciations too "
                          "(default: the --voice for a synthetic speaker, none for --recordings)")
+    ad.add_argument("--denoise", action=argparse.BooleanOptionalAction, default=None,
+                    help="take steady noise out of the recordings first, and out of what the model hears "
+                         "(default: with --noise-db)")
     ad.add_argument("--write-texts", metavar="RDIR",
                     help="with --prompts-list: write RDIR/NNN.txt for every prompt, to record NNN.wav next to it")
     ad.add_argument("--overwrite", action="store_true", help="replace an adaptation already in DIR")
@@ -211,7 +214,8 @@ def _adapt(args: argparse.Namespace) -> int:
     if args.prompts_list:
         for opt, given in (("-o", args.out), ("--noise-db", args.noise_db is not None),
                            ("--noise-copies", args.noise_copies is not None), ("--passes", args.passes is not None),
-                           ("--accent", args.accent is not None), ("--overwrite", args.overwrite)):
+                           ("--accent", args.accent is not None), ("--overwrite", args.overwrite),
+                           ("--denoise", args.denoise is not None)):
             if given:
                 raise KnowbotError(f"{opt} is not for --prompts-list", field=opt)
         return _prompts_list(enrollment_prompts(args.prompts), args)
@@ -266,7 +270,7 @@ def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voic
         accent = args.accent if args.accent is not None else args.voice
         return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
                      passes=passes, noise_db=args.noise_db, accent=None if accent == "none" else accent,
-                     progress=f"adapt {Path(args.out).name}")
+                     denoise=args.denoise, progress=f"adapt {Path(args.out).name}")
     except KnowbotError as e:  # adapt() names a recording by its index: say which one it is
         m = re.match(r"recording (\d+)", e.problem)
         if m is None or not int(m.group(1)) < len(names):

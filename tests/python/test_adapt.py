@@ -259,6 +259,10 @@ def test_bad_arguments(tmp_path, speak):
     for noise in ("10", 100, True):
         with pytest.raises(KnowbotError, match=re.escape(f"noise_db must be an SNR in dB, -30..60, or None, not {noise!r}")):
             adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", noise_db=noise, progress=False)
+    for denoise in ("yes", 1):
+        with pytest.raises(KnowbotError, match=re.escape(f"denoise must be True, False or None, not {denoise!r}")) as e:
+            adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", denoise=denoise, progress=False)
+        assert e.value.field == "denoise"
     for accent in ("en gb", "", 3):
         with pytest.raises(KnowbotError, match="not a voice name") as e:
             adapt([(speak(PROMPTS[0]), PROMPTS[0])], tmp_path / "m", accent=accent, progress=False)
@@ -277,6 +281,30 @@ def test_a_manifest_without_an_accent_has_none(tmp_path):
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
     assert load_adapted(tmp_path).accent is None
     assert load_adapted(tmp_path).accent_words is None  # nor the words aligned with the accent
+    assert load_adapted(tmp_path).denoised is False  # nor denoised recordings
+
+
+@needs_tools
+def test_noisy_recordings_are_denoised_and_so_is_what_the_model_hears(tmp_path, speak, monkeypatch):
+    """A model adapted for noise learns the denoised recordings (the Wiener filter the recogniser puts
+    before pocketsphinx's own model), and a recogniser on it denoises what it hears; denoise=False keeps
+    the noise in both."""
+    import knowbot.language.denoise as dn
+    from knowbot.experiments.speech import add_noise
+
+    seen = []
+    real = dn.denoise
+    monkeypatch.setattr(dn, "denoise", lambda x, *a, **k: seen.append(len(x)) or real(x, *a, **k))
+    texts = PROMPTS[:12]
+    noisy = [(add_noise(speak(t, "en-us"), 10, seed=i), t) for i, t in enumerate(texts)]
+    m = adapt(noisy, tmp_path / "noisy", noise_db=10, progress=False)
+    assert (m.denoised, load_adapted(tmp_path / "noisy").denoised, len(seen)) == (True, True, len(texts))
+    assert Recognizer(model=tmp_path / "noisy").denoise is True
+    seen.clear()
+    m = adapt(noisy, tmp_path / "raw", noise_db=10, denoise=False, progress=False)
+    assert (m.denoised, seen) == (False, [])
+    assert Recognizer(model=tmp_path / "raw").denoise is False
+    assert Recognizer(model=tmp_path / "raw", denoise=True).denoise is True
 
 
 @needs_espeak
@@ -425,6 +453,8 @@ def test_cli_bad_input(tmp_path, capsys):
     assert "--passes is not for --prompts-list" in capsys.readouterr().err
     assert main(["adapt", "--prompts-list", "--accent", "en-gb"]) == 2
     assert "--accent is not for --prompts-list" in capsys.readouterr().err
+    assert main(["adapt", "--prompts-list", "--denoise"]) == 2
+    assert "--denoise is not for --prompts-list" in capsys.readouterr().err
     with pytest.raises(SystemExit) as e:
         main(["adapt", "-o", str(out), "--voice", "en-us", "--method", "foo"])
     assert e.value.code == 2
@@ -488,6 +518,10 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
                  "--noise-copies", "1", "--method", "mllr", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
     assert (doc["method"], doc["passes"], doc["noise_db"], doc["aligned"]) == ("mllr", 1, 10.0, 30)
+    assert doc["denoised"] is True  # noisy recordings are denoised unless --no-denoise
+    assert main(["adapt", "-o", str(mllr), "--voice", "en-us", "--prompts", str(prompts), "--noise-db", "10",
+                 "--noise-copies", "1", "--method", "mllr", "--no-denoise", "--overwrite", "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["denoised"] is False
     gb = tmp_path / "accent"  # the accent the user gives, or none
     for accent, recorded in (("en-gb", "en-gb"), ("none", None)):
         assert main(["adapt", "-o", str(gb), "--voice", "en-us", "--prompts", str(prompts), "--method", "mllr",

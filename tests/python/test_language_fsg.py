@@ -266,3 +266,17 @@ def test_corpus_commands_are_in_the_speech_grammar():
               for ctx in {c["context"] for c in commands}}
     outside = [c["text"] for c in commands if not graphs[c["context"]].accepts(" ".join(tokenize(c["text"])))]
     assert outside == ["search in the office for the laptop"]
+
+
+def test_the_speech_grammar_spells_a_word_one_way():
+    """"memorise" and "memorize" sound the same: the speech grammar keeps the dictionary's spelling, so the
+    recogniser has no tie to break between them; the text parser still takes both."""
+    from knowbot.language.jsgf import SPELLINGS, command_grammar
+    from knowbot.language.parse import default_parser
+
+    g = compile_jsgf(command_grammar())
+    assert g.accepts("memorize this") and g.accepts("recognize this")
+    assert not g.accepts("memorise this") and not g.accepts("recognise this")
+    assert not set(SPELLINGS) & g.words
+    for said in ("memorise this", "memorize this"):
+        assert [f.name for f in default_parser().parse(said)][:1] == ["Memorize"]
