@@ -122,18 +122,14 @@ def main() -> int:
 
         from knowbot.experiments.speech import enrolled_model
 
+        from knowbot.experiments.speech import made_as_enrolled
         from knowbot.language.adapt import MANIFEST
-
-        from knowbot.experiments.speech import NOISE_PASSES
-        from knowbot.language.adapt import load_adapted
 
         def model(voice: str, d: Path, noise_db: float | None = None) -> Path:
             if args.reuse and (d / MANIFEST).is_file():  # only one made as the experiments make it
-                m = load_adapted(d)
-                if (m.noise_db, m.passes, m.accent) == (noise_db, NOISE_PASSES if noise_db is not None else 1, voice):
+                if made_as_enrolled(d, voice, noise_db=noise_db):
                     return d
-                print(f"{d}: adapted with other settings ({m.passes} passes, noise {m.noise_db}, accent {m.accent}): "
-                      "made again")
+                print(f"{d}: adapted otherwise than the experiments adapt now: made again")
             return enrolled_model(voice, d, noise_db=noise_db)
 
         models = {v: model(v, Path(args.adapted) / v) for v in VOICES}

@@ -50,10 +50,12 @@ en-us, 57 -> 79 % en-gb; adapted 81 -> 89 %, 73 -> 85 %) and, adapted, more in-g
 4.1 -> 14.2 %; base 2.5 -> 3.3 %, 6.7 -> 7.5 %): the rejection margins were calibrated without denoising.
 
 So denoising cuts the unadapted model's WER at 10 dB by a quarter (en-us) and a sixth (en-gb), and does
-nothing for the model adapted on noisy enrollment copies, which has learnt the noise already.
+nothing for a model adapted on one denoised copy of each prompt in one pass. (Later, with six copies and
+two passes, a model adapted on denoised copies did gain: ``adapt(..., denoise=True)``, the default for
+noisy enrollment; see :mod:`knowbot.language.denoise`.)
 
 :func:`knowbot.language.denoise.denoise` is the recommended method (``wiener``); the recogniser applies it
-with pocketsphinx's model (``Recognizer(denoise=...)``).
+with pocketsphinx's model and with models adapted on denoised recordings (``Recognizer(denoise=...)``).
 """
 from __future__ import annotations
 

@@ -22,8 +22,7 @@ from pathlib import Path
 import numpy as np
 
 from knowbot.experiments.language import load_corpus
-from knowbot.experiments.speech import PAD_SECONDS, command_grammar, enrolled_model, wer
-from knowbot.language.adapt import load_adapted
+from knowbot.experiments.speech import PAD_SECONDS, command_grammar, enrolled_model, made_as_enrolled, wer
 from knowbot.language.grammar import active_grammars
 from knowbot.language.jsgf import to_jsgf
 from knowbot.language.parse import tokenize
@@ -52,10 +51,8 @@ def main() -> int:
     if "adapted" in args.which:
         for v in VOICES:
             d = Path(args.models) / v
-            # a model made before the adaptation recorded its accent is made again, as the experiments make it
-            fresh = (d / "knowbot-adaptation.json").exists() and load_adapted(d).accent == v \
-                and load_adapted(d).accent_words is not None
-            models[v] = d if fresh else enrolled_model(v, d, progress=False)
+            # a model made otherwise than the experiments make it now is made again
+            models[v] = d if made_as_enrolled(d, v) else enrolled_model(v, d, progress=False)
     for label, kw in settings.items():
         for which in args.which.split(","):
             for v in VOICES:

@@ -238,7 +238,9 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                              "enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus command), read "
                              "clean for the clean rows; for the noisy rows each reading also heard with "
                              f"{NOISE_COPIES} draws of noise at 10 dB SNR (other seeds than the tests'), adapted in "
-                             f"{NOISE_PASSES} passes (the second aligns with the first's model)")
+                             f"{NOISE_PASSES} passes (the second aligns with the first's model), the noisy "
+                             "readings denoised (knowbot.language.denoise), as is what that model hears; each "
+                             "reading aligned with the voice's own pronunciations (the accent's)")
             with tmp:
                 for voice, noise, model in conditions:
                     rec = Recognizer(grammars, accent=voice, **({"model": model} if model is not None else {}))

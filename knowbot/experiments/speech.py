@@ -239,6 +239,21 @@ def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = 
     return Path(out_dir)
 
 
+def made_as_enrolled(model_dir: str | Path, voice: str, *, noise_db: float | None = None,
+                     passes: int | None = None) -> bool:
+    """Whether ``model_dir`` holds a model :func:`enrolled_model` would make now for ``voice`` (its
+    accent, aligned with it, denoised when noisy, its passes): the dev tools reuse only such cached models."""
+    from knowbot.language.adapt import MANIFEST, load_adapted
+
+    if not (Path(model_dir) / MANIFEST).is_file():
+        return False
+    if passes is None:
+        passes = NOISE_PASSES if noise_db is not None else 1
+    m = load_adapted(model_dir)
+    return (m.accent, m.noise_db, m.passes, m.denoised) == (voice, noise_db, passes, noise_db is not None) \
+        and m.accent_words is not None
+
+
 # ---------------------------------------------------------------------------------------------------
 # The rejection experiment
 
@@ -404,7 +419,8 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
         notes.append("adapted: MAP adaptation of pocketsphinx's model to each voice on the 150 enrollment prompts "
                      "(knowbot/language/data/enrollment.txt), read clean for the clean rows; for the noisy rows each "
                      f"reading also heard with {NOISE_COPIES} draws of noise at 10 dB (other seeds than the tests'), "
-                     f"adapted in {NOISE_PASSES} passes; "
+                     f"adapted in {NOISE_PASSES} passes, the noisy readings denoised (knowbot.language.denoise), as "
+                     "is what that model hears; each reading aligned with the voice's own pronunciations; "
                      "the margin is the adapted models' "
                      "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; for the models adapted for noise "
                      "ADAPTED_NOISY_MARGIN_*)")

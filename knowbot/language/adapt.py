@@ -272,7 +272,7 @@ def _words(text: str, index: int) -> list[str]:
 def _dictionary(words: set[str], voice: str, extra: dict[str, str],
                 accent: str | None = None) -> tuple[dict[str, str], int]:
     """The training dictionary: each word's phones. A word of the dictionary takes its pronunciation in
-    the speaker's ``accent`` (espeak-ng's, where it has one in the model's phones), or else the
+    the speaker's ``accent`` (espeak-ng's, where it has one in ARPAbet phones), or else the
     dictionary's first; a word it lacks takes ``extra``'s, or the accent's, or ``voice``'s letter-to-sound
     rules. Also returns how many words took the accent's pronunciation where the dictionary has another."""
     from knowbot.language.speech import ARPABET, pronounce, pronounce_many
@@ -285,7 +285,7 @@ def _dictionary(words: set[str], voice: str, extra: dict[str, str],
                 known[w] = phones.strip()
     changed = 0
     if accent is not None:
-        for w, p in pronounce_many(sorted(words - extra.keys()), accent).items():
+        for w, p in pronounce_many(sorted(words - (extra.keys() - known.keys())), accent).items():
             if all(ph in ARPABET for ph in p.split()):
                 changed += w in known and known[w] != p
                 known[w] = p
@@ -519,6 +519,12 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     return model
 
 
+def _flag(value: Any, name: str) -> bool:
+    if not isinstance(value, bool):
+        raise ValueError(f"{name} must be true or false, not {value!r}")
+    return value
+
+
 def load_adapted(path: str | os.PathLike) -> AdaptedModel:
     """The manifest of an adaptation directory. \\raises KnowbotError when it is not one."""
     p = Path(path)
@@ -529,7 +535,7 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
                             int(d.get("passes", 1)), None if d.get("noise_db") is None else float(d["noise_db"]),
                             None if d.get("accent") is None else str(d["accent"]),
                             None if d.get("accent_words") is None else int(d["accent_words"]),
-                            bool(d.get("denoised", False)))
+                            _flag(d.get("denoised", False), "denoised"))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

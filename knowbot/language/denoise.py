@@ -4,9 +4,13 @@ A Wiener filter on the short-time spectrum (Ephraim and Malah's decision-directe
 noise's spectrum estimated on the quietest frames. The recogniser applies it to what pocketsphinx's own
 model hears (``Recognizer(denoise=...)``): on the corpus's development commands with white noise at 10 dB
 SNR it cut the word error rate from 0.523 to 0.392 (en-us) and 0.705 to 0.596 (en-gb); a model adapted
-on noisy enrollment copies had learnt the noise already (0.127 -> 0.135, 0.157 -> 0.156), so adapted
-models do without it. Figures: ``tools/denoise_dev.py``, which also compares spectral subtraction and
-the ``noisereduce`` package's spectral gate (no better, more dependencies).
+on filtered enrollment copies gained nothing from it when it heard one copy a prompt in one pass
+(0.127 -> 0.135, 0.157 -> 0.156), but with six copies, two passes and the accent's alignment it does, so
+a model adapted for noise learns the filtered copies (``adapt(..., denoise=True)``, the default with
+``noise_db``) and hears filtered speech: 0.041 -> 0.037, 0.025 -> 0.012
+(``tools/noise_enrollment_dev.py --copies 6 --passes 2``). Figures: ``tools/denoise_dev.py``, which also
+compares spectral subtraction and the ``noisereduce`` package's spectral gate (no better, more
+dependencies).
 """
 from __future__ import annotations
 

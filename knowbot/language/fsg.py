@@ -29,9 +29,7 @@ WEIGHTINGS = ("uniform", "flat")
 """How :meth:`WordGraph.transitions` gives arcs their probability: ``uniform``, each of a state's ways
 on (its words, and stopping when it is final) equally likely, as pocketsphinx's own JSGF conversion
 shares a choice's probability among its alternatives; ``flat``, every arc probability 1 (the search
-then chooses on acoustics and the word insertion penalty alone). ``pocketsphinx.Decoder.create_fsg`` takes
-the probabilities as they are, without the language weight (``lw``) its own JSGF conversion raises them
-to: on this network they weigh little against the acoustics."""
+then chooses on acoustics and the word insertion penalty alone)."""
 # Bounds past which a grammar is left to pocketsphinx's own conversion: determinisation can grow
 # exponentially ((a|b)* a (a|b)^n has 2^n states) and Moore's refinement costs states x rounds.
 MAX_STATES = 50_000

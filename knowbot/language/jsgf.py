@@ -49,6 +49,11 @@ REQUESTS = tuple(" ".join(p) for p in PARSER_POLITE if " ".join(p) not in ADDRES
 the speech grammar hears what the parser understands."""
 
 
+def _spelled(phrase: str) -> str:
+    """The phrase in the speech grammar's spelling (:data:`SPELLINGS`)."""
+    return " ".join(SPELLINGS.get(w, w) for w in phrase.split())
+
+
 def _alt(items: Iterable[str], known: set[str] | None = None) -> str:
     items = sorted({i for i in items if i and all(_WORD.match(w) and (known is None or w in known)
                                                   for w in i.split())})
@@ -99,8 +104,7 @@ def to_jsgf(lexicon: Lexicon, grammars: Iterable[str] = ("command",), *, name: s
     variants = []
     for rule in rules:
         lus = [lu for lu in rule.lus if lu]
-        lus = [lu for lu in lus if not any(SPELLINGS.get(w) and lu.replace(w, SPELLINGS[w]) in lus
-                                           for w in lu.split())]
+        lus = [lu for lu in lus if _spelled(lu) == lu or _spelled(lu) not in lus]
         strict = [lu for lu in lus if lu in PREPOSITION_VERBS] if any(r.kind == "np|pp" for r in rule.roles) else []
         if strict and len(strict) < len(lus):
             variants += [(rule, [lu for lu in lus if lu not in strict], False), (rule, strict, True)]

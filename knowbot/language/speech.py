@@ -894,7 +894,7 @@ class Recognizer:
             (:func:`knowbot.language.denoise.denoise`; clean audio passes unchanged). Default: with
             pocketsphinx's model, and with a speaker adaptation made on denoised recordings (its
             manifest's ``denoised``: ``adapt(..., denoise=True)``, the default for noisy ones), not with
-            other adaptations (one adapted on raw noisy enrollment copies gained nothing from it).
+            other adaptations.
         phone_loop: also decode each utterance with an unconstrained phone loop and measure the
             grammar's words against it (default). Without it the scores are relative to each frame's
             best senone only: one pass instead of two and as good on clean development sentences, but
@@ -978,24 +978,22 @@ class Recognizer:
             from knowbot.language.adapt import model_settings
 
             settings.update(model_settings(model))
+        manifest = None
         if adapted:
             from knowbot.language.adapt import load_adapted
 
-            if load_adapted(model).noise_db is None:
+            manifest = load_adapted(model)
+            if manifest.noise_db is None:
                 self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
             else:  # adapted for noise: it will hear noise
                 self.margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)
                 self.margin_offset = ADAPTED_NOISY_MARGIN_OFFSET
         if denoise is None:  # pocketsphinx's model, or an adaptation made on denoised recordings
-            from knowbot.language.adapt import load_adapted
-
-            denoise = not adapted or load_adapted(model).denoised
+            denoise = manifest is None or manifest.denoised
         self.denoise = bool(denoise)
         where = ""
         if accent == "model":
-            from knowbot.language.adapt import load_adapted
-
-            accent = load_adapted(model).accent if adapted else None
+            accent = manifest.accent if manifest is not None else None
             where = " (the speaker adaptation's accent)"
         if accent is not None:
             check_voice(accent, "accent")

@@ -274,14 +274,20 @@ def test_bad_arguments(tmp_path, speak):
 
 def test_a_manifest_without_an_accent_has_none(tmp_path):
     """Adaptations made before the accent was recorded load with none."""
-    doc = AdaptedModel(str(tmp_path), "map", "default", 3, 3, 9.5, accent="en-gb").to_dict()
+    doc = AdaptedModel(str(tmp_path), "map", "default", 3, 3, 9.5, accent="en-gb", accent_words=4,
+                       denoised=True).to_dict()
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
-    assert load_adapted(tmp_path).accent == "en-gb"
-    del doc["accent"]
+    m = load_adapted(tmp_path)
+    assert (m.accent, m.accent_words, m.denoised) == ("en-gb", 4, True)
+    for key in ("accent", "accent_words", "denoised"):
+        del doc[key]
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
-    assert load_adapted(tmp_path).accent is None
-    assert load_adapted(tmp_path).accent_words is None  # nor the words aligned with the accent
-    assert load_adapted(tmp_path).denoised is False  # nor denoised recordings
+    m = load_adapted(tmp_path)  # nor the words aligned with the accent, nor denoised recordings
+    assert (m.accent, m.accent_words, m.denoised) == (None, None, False)
+    doc["denoised"] = "false"
+    (tmp_path / MANIFEST).write_text(json.dumps(doc))
+    with pytest.raises(KnowbotError, match="damaged .*denoised must be true or false"):
+        load_adapted(tmp_path)
 
 
 @needs_tools
@@ -322,6 +328,7 @@ def test_the_alignment_takes_the_accents_pronunciations():
     gb, changed = _dictionary(words, "en-us", own, accent="en-gb")
     assert gb["corridor"] == pronounce("corridor", "en-gb") != plain["corridor"]  # non-rhotic
     assert gb["near"] == pronounce("near", "en-gb") != plain["near"]
+    assert gb["office"] == pronounce("office", "en-gb")  # a dictionary word: the speaker's own is unused
     assert gb["zibbo"] == "Z IH B OW"
     assert changed == sum(gb[w] != plain[w] for w in words) >= 2
 
