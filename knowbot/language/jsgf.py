@@ -39,8 +39,8 @@ PREPOSITION_VERBS = ("look",)
 units take it without ("find the keys", "watch the door")."""
 SPELLINGS = {"memorise": "memorize", "recognise": "recognize"}
 """Spellings of one word that the ear cannot tell apart: the speech grammar keeps only the dictionary's
-(American) one, so the recogniser has no tie to break between them (it heard "memorize" as "memorise"
-as often as not); the text parser takes both."""
+(American) one, so the recogniser has no tie to break between them (with both, one spoken tour heard
+every "memorize" as "memorise"); the text parser takes both."""
 ADDRESS = ("hey robot", "robot", "hey", "ok", "okay", "so", "now", "please", "robot please", "please robot")
 """How an utterance may open before the request itself ("hey robot", "now"), each alone or before one
 of :data:`REQUESTS` ("robot could you please ...")."""
