@@ -249,9 +249,12 @@ def made_as_enrolled(model_dir: str | Path, voice: str, *, noise_db: float | Non
         return False
     if passes is None:
         passes = NOISE_PASSES if noise_db is not None else 1
+    from knowbot.language.denoise import ADAPTED_GAIN_FLOOR
+
     m = load_adapted(model_dir)
-    return (m.accent, m.noise_db, m.passes, m.denoised) == (voice, noise_db, passes, noise_db is not None) \
-        and m.accent_words is not None
+    noisy = noise_db is not None
+    return (m.accent, m.noise_db, m.passes, m.denoised, m.denoise_floor) == \
+        (voice, noise_db, passes, noisy, ADAPTED_GAIN_FLOOR if noisy else None) and m.accent_words is not None
 
 
 # ---------------------------------------------------------------------------------------------------

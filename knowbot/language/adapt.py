@@ -77,7 +77,7 @@ class AdaptedModel:
     words of the recordings were aligned with the accent's pronunciation instead of the dictionary's
     (None: made before the alignment took the accent's, or no accent); ``denoised``, the recordings went
     through :func:`knowbot.language.denoise.denoise` first, and the recogniser denoises what it hears with
-    the model too."""
+    the model too, with the filter's gain floor ``denoise_floor`` (None: the filter's default)."""
 
     path: str
     method: str
@@ -92,6 +92,7 @@ class AdaptedModel:
     accent: str | None = None
     accent_words: int | None = None
     denoised: bool = False
+    denoise_floor: float | None = None
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
@@ -345,7 +346,9 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             manifest: a recogniser on the model then denoises what it hears too, so the model learns
             what it will hear. None (the default): when ``noise_db`` is given. On the dev commands at
             10 dB (``tools/noise_enrollment_dev.py --copies 6 --passes 2``) it took the WER en-us /
-            en-gb from 0.041 / 0.025 to 0.037 / 0.012; clean recordings pass through it unchanged.
+            en-gb from 0.041 / 0.025 to 0.020 / 0.012, with the filter's gain floor at
+            :data:`knowbot.language.denoise.ADAPTED_GAIN_FLOOR` (0.037 / 0.012 with its default);
+            clean recordings pass through it unchanged.
         words: pronunciations (ARPAbet) of words the dictionary lacks, overriding espeak-ng's.
         overwrite: replace an adaptation already in ``out``.
         progress: show progress on stderr for long runs (a string gives the title).
@@ -358,7 +361,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             index), a text that is not words, the tools missing, ``out`` already an adaptation, no
             recording aligned with its text. Nothing is left in ``out`` when it fails.
     """
-    from knowbot.language.denoise import denoise as denoise_audio
+    from knowbot.language.denoise import ADAPTED_GAIN_FLOOR, denoise as denoise_audio
     from knowbot.language.speech import SAMPLE_RATE, load_audio, prepare_audio, write_wav
 
     if method not in METHODS:
@@ -409,7 +412,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             except KnowbotError as e:
                 raise KnowbotError(f"recording {i}: {e}", field="recordings") from None
             if denoise and len(x):
-                x = denoise_audio(x)
+                x = denoise_audio(x, gain_floor=ADAPTED_GAIN_FLOOR)
             prepared = prepare_audio(x) if len(x) else None
             if prepared is None or not int(np.abs(prepared[0].astype(np.int32)).max()) >= 64:
                 raise KnowbotError(f"recording {i} ({text!r}) holds no speech", field="recordings")
@@ -509,7 +512,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
                              round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes,
                              None if noise_db is None else float(noise_db), accent,
-                             None if accent is None else accent_words, bool(denoise))
+                             None if accent is None else accent_words, bool(denoise),
+                             ADAPTED_GAIN_FLOOR if denoise else None)
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -535,7 +539,8 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
                             int(d.get("passes", 1)), None if d.get("noise_db") is None else float(d["noise_db"]),
                             None if d.get("accent") is None else str(d["accent"]),
                             None if d.get("accent_words") is None else int(d["accent_words"]),
-                            _flag(d.get("denoised", False), "denoised"))
+                            _flag(d.get("denoised", False), "denoised"),
+                            None if d.get("denoise_floor") is None else float(d["denoise_floor"]))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

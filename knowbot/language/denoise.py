@@ -7,8 +7,9 @@ SNR it cut the word error rate from 0.523 to 0.392 (en-us) and 0.705 to 0.596 (e
 on filtered enrollment copies gained nothing from it when it heard one copy a prompt in one pass
 (0.127 -> 0.135, 0.157 -> 0.156), but with six copies, two passes and the accent's alignment it does, so
 a model adapted for noise learns the filtered copies (``adapt(..., denoise=True)``, the default with
-``noise_db``) and hears filtered speech: 0.041 -> 0.037, 0.025 -> 0.012
-(``tools/noise_enrollment_dev.py --copies 6 --passes 2``). Figures: ``tools/denoise_dev.py``, which also
+``noise_db``) and hears filtered speech: 0.041 -> 0.020, 0.025 -> 0.012 with the gain floor
+:data:`ADAPTED_GAIN_FLOOR` (0.037 and 0.012 with :data:`GAIN_FLOOR`;
+``tools/noise_enrollment_dev.py --copies 6 --passes 2``). Figures: ``tools/denoise_dev.py``, which also
 compares spectral subtraction and the ``noisereduce`` package's spectral gate (no better, more
 dependencies).
 """
@@ -24,6 +25,12 @@ GAIN_FLOOR = 0.3
 """The Wiener gain's floor (0.3, -10.5 dB): the noise is lowered, not removed, which keeps speech's weak
 parts and avoids musical noise. With 0.1 (-20 dB) the dev WER at 10 dB was the same but the recogniser
 rejected many more in-grammar commands (adapted: 21 and 34 of 156 against 7 and 8)."""
+ADAPTED_GAIN_FLOOR = 0.15
+"""The gain floor for a model adapted on denoised recordings (``adapt(..., denoise=True)``), which learns
+the filter's output and hears it again: its manifest records the floor (``denoise_floor``) and the
+recogniser filters with it. Chosen on the dev commands at 10 dB over :data:`GAIN_FLOOR` (WER en-us /
+en-gb 0.020 / 0.012 against 0.037 / 0.012); on the rejection experiment at 10 dB it rejected 3.8 % of
+the in-grammar commands, against 2.5 %."""
 NO_OP_DBFS = 55.0
 """Input whose quietest 32 ms blocks average under -NO_OP_DBFS dBFS is left as it is (nothing to remove)."""
 

@@ -991,6 +991,8 @@ class Recognizer:
         if denoise is None:  # pocketsphinx's model, or an adaptation made on denoised recordings
             denoise = manifest is None or manifest.denoised
         self.denoise = bool(denoise)
+        # the filter as the adaptation learnt it (None: the filter's own gain floor)
+        self.denoise_floor = manifest.denoise_floor if manifest is not None and manifest.denoised else None
         where = ""
         if accent == "model":
             accent = manifest.accent if manifest is not None else None
@@ -1290,7 +1292,7 @@ class Recognizer:
         if self.denoise:
             from knowbot.language.denoise import denoise
 
-            x = denoise(x)
+            x = denoise(x, gain_floor=self.denoise_floor)
         prepared = prepare_audio(x, self.noise_floor, self.margin_seconds)
         if prepared is None:
             # steady noise (a fan, white noise): the margin is measured where sound rises over the noise,

@@ -275,15 +275,15 @@ def test_bad_arguments(tmp_path, speak):
 def test_a_manifest_without_an_accent_has_none(tmp_path):
     """Adaptations made before the accent was recorded load with none."""
     doc = AdaptedModel(str(tmp_path), "map", "default", 3, 3, 9.5, accent="en-gb", accent_words=4,
-                       denoised=True).to_dict()
+                       denoised=True, denoise_floor=0.2).to_dict()
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
     m = load_adapted(tmp_path)
-    assert (m.accent, m.accent_words, m.denoised) == ("en-gb", 4, True)
-    for key in ("accent", "accent_words", "denoised"):
+    assert (m.accent, m.accent_words, m.denoised, m.denoise_floor) == ("en-gb", 4, True, 0.2)
+    for key in ("accent", "accent_words", "denoised", "denoise_floor"):
         del doc[key]
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
     m = load_adapted(tmp_path)  # nor the words aligned with the accent, nor denoised recordings
-    assert (m.accent, m.accent_words, m.denoised) == (None, None, False)
+    assert (m.accent, m.accent_words, m.denoised, m.denoise_floor) == (None, None, False, None)
     doc["denoised"] = "false"
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
     with pytest.raises(KnowbotError, match="damaged .*denoised must be true or false"):
@@ -300,17 +300,25 @@ def test_noisy_recordings_are_denoised_and_so_is_what_the_model_hears(tmp_path, 
 
     seen = []
     real = dn.denoise
-    monkeypatch.setattr(dn, "denoise", lambda x, *a, **k: seen.append(len(x)) or real(x, *a, **k))
+    monkeypatch.setattr(dn, "denoise", lambda x, *a, **k: seen.append(k.get("gain_floor")) or real(x, *a, **k))
     texts = PROMPTS[:12]
     noisy = [(add_noise(speak(t, "en-us"), 10, seed=i), t) for i, t in enumerate(texts)]
     m = adapt(noisy, tmp_path / "noisy", noise_db=10, progress=False)
-    assert (m.denoised, load_adapted(tmp_path / "noisy").denoised, len(seen)) == (True, True, len(texts))
-    assert Recognizer(model=tmp_path / "noisy").denoise is True
+    assert (m.denoised, m.denoise_floor) == (True, dn.ADAPTED_GAIN_FLOOR) != (False, dn.GAIN_FLOOR)
+    assert load_adapted(tmp_path / "noisy").denoise_floor == dn.ADAPTED_GAIN_FLOOR
+    assert seen == [dn.ADAPTED_GAIN_FLOOR] * len(texts)  # every recording, with the adaptation's floor
+    rec = Recognizer({"g": GRAMMAR}, model=tmp_path / "noisy")
+    assert (rec.denoise, rec.denoise_floor) == (True, dn.ADAPTED_GAIN_FLOOR)
+    seen.clear()
+    rec.recognize(noisy[0][0])
+    assert seen == [dn.ADAPTED_GAIN_FLOOR]  # and it hears with the filter it learnt
     seen.clear()
     m = adapt(noisy, tmp_path / "raw", noise_db=10, denoise=False, progress=False)
-    assert (m.denoised, seen) == (False, [])
+    assert (m.denoised, m.denoise_floor, seen) == (False, None, [])
     assert Recognizer(model=tmp_path / "raw").denoise is False
-    assert Recognizer(model=tmp_path / "raw", denoise=True).denoise is True
+    rec = Recognizer({"g": GRAMMAR}, model=tmp_path / "raw", denoise=True)
+    assert (rec.denoise, rec.denoise_floor) == (True, None)  # the filter's own floor
+    assert (Recognizer().denoise, Recognizer().denoise_floor) == (True, None)  # pocketsphinx's model
 
 
 @needs_espeak
