@@ -1362,8 +1362,13 @@ def _loud_frames(x: np.ndarray, n: int) -> np.ndarray:
     """Which of the decoder's ``n`` frames (10 ms hop, 25 ms window) hold speech by energy: 6 dB over
     the noise (the 10th percentile of frame powers) and within 40 dB of the loudest frames."""
     hop, win = SAMPLE_RATE // 100, 400
-    f = x.astype(np.float64)
-    power = np.array([np.mean(f[k * hop:k * hop + win] ** 2) if k * hop < len(f) else 0.0 for k in range(n)])
+    # each frame's mean square from running sums: int16 squares sum exactly in int64
+    total = np.concatenate([[0], np.cumsum(x.astype(np.int64) ** 2)])
+    starts = np.minimum(np.arange(n) * hop, len(x))
+    ends = np.minimum(starts + win, len(x))
+    power = np.zeros(n)
+    inside = ends > starts
+    power[inside] = (total[ends[inside]] - total[starts[inside]]) / (ends[inside] - starts[inside])
     if not power.any():
         return np.zeros(n, bool)
     floor = np.percentile(power, 10)

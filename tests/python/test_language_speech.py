@@ -556,3 +556,26 @@ def test_rejection_summary_takes_the_noisy_rows_margin_for_their_oracle():
     summary = {}
     _block(cases, "sample", "adapted", [], summary, "", clean_w, clean_w)  # the clean margin on the noisy rows
     assert summary[key.format("10 dB")] == 0.0
+
+
+def test_loud_frames_follow_each_frames_mean_square():
+    """_loud_frames computes every frame's power from running sums: the same decisions as the mean square
+    of each 25 ms window, a short last window and frames past the end (power 0) included."""
+    from knowbot.language.speech import _loud_frames
+
+    def by_frame(x: np.ndarray, n: int) -> np.ndarray:
+        f = x.astype(np.float64)
+        power = np.array([np.mean(f[k * 160:k * 160 + 400] ** 2) if k * 160 < len(f) else 0.0 for k in range(n)])
+        if not power.any():
+            return np.zeros(n, bool)
+        return (power > 4.0 * np.percentile(power, 10)) & (power > np.percentile(power, 95) * 1e-4)
+
+    rng = np.random.default_rng(7)
+    burst = np.zeros(16000, np.int16)
+    burst[5000:9000] = (rng.standard_normal(4000) * 8000).astype(np.int16)
+    burst[:5000] = (rng.standard_normal(5000) * 20).astype(np.int16)
+    full = np.full(1000, 32767, np.int16)
+    for x in (burst, burst[:4555], full, np.zeros(800, np.int16), np.zeros(0, np.int16)):
+        for n in (len(x) // 160 + 1, len(x) // 160 + 4, max(1, len(x) // 160 - 2)):
+            assert np.array_equal(_loud_frames(x, n), by_frame(x, n)), (len(x), n)
+    assert _loud_frames(burst, 101)[40:50].all() and not _loud_frames(burst, 101)[:20].any()
