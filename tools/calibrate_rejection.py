@@ -27,6 +27,11 @@ experiment's noisy rows), and the margin of models adapted for noise (ADAPTED_NO
 them alone; the tool also prints what the clean margin did there.
 
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --noise-db 10 [--reuse]
+
+Without --adapted, --noise-db measures what a margin of its own would do for pocketsphinx's model on
+noisy speech (``--grammars sample --noise-db 10``): on dev at 10 dB the best of the grid rejected 73.0 % of
+the out-of-grammar sentences with 3.8 % of the in-grammar ones, where the shipped MARGIN_* rejected 74.0 %
+with 10.0 %. No margin reaches the target there, so the recogniser has none for noise with that model.
 """
 from __future__ import annotations
 
@@ -95,8 +100,9 @@ def main() -> int:
                     help="with --adapted: take the adaptations already in DIR (as the experiments leave them in "
                          "OUT/enrolled: VOICE, VOICE-10dB) instead of making them again")
     ap.add_argument("--noise-db", type=float, metavar="SNR",
-                    help="with --adapted: also the sample grammar's dev sentences at this SNR, recognised with models "
-                         "adapted for it, to choose their margin (ADAPTED_NOISY_MARGIN_*)")
+                    help="also the sample grammar's dev sentences at this SNR, to choose the margin for noisy speech: "
+                         "with --adapted, recognised with models adapted for it (ADAPTED_NOISY_MARGIN_*); without, "
+                         "with pocketsphinx's model (printed as NOISY_MARGIN_*; the recogniser has none)")
     ap.add_argument("--from-json", metavar="FILE", help="choose from measurements written by --json (no recognition)")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a Recognizer setting to calibrate with (a JSON value), e.g. --set gaussians=8")
@@ -136,8 +142,6 @@ def main() -> int:
         if args.noise_db is not None:
             noisy_models = {v: model(v, Path(args.adapted) / f"{v}-{args.noise_db:g}dB", noise_db=args.noise_db)
                             for v in VOICES}
-    elif args.noise_db is not None and not args.from_json:
-        ap.error("--noise-db needs --adapted: the margin for noise is the models adapted for noise's")
     elif args.reuse:
         ap.error("--reuse goes with --adapted")
     todo = [(w, None) for w in filter(None, args.grammars.split(","))]
@@ -146,7 +150,7 @@ def main() -> int:
     for which, snr in todo:
         jsgf, sentences = dev_sets(which)
         cases = []
-        use = models if snr is None else noisy_models
+        use = models if snr is None or not models else noisy_models
         # --set 'accent="voice"': each voice heard with itself as the accent, so one recogniser a voice
         apart = use or settings.get("accent") == "voice"
         for voices, kw in ([((v,), {"model": use[v]} if use else {}) for v in VOICES] if apart else [(VOICES, {})]):

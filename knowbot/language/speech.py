@@ -702,6 +702,8 @@ _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 # loop and without the raw ``score`` (it falls with the noise level): on dev, 90.0 % of
 # out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 40.0 % with
 # 3.6 % (command grammar); with 8 Gaussians the same weights, offset -62.7: 91.0 % / 3.8 %, 43.3 % / 3.6 %.
+# With the speech grammar as it is now (one spelling per word, ``jsgf.SPELLINGS``) the tool chooses the
+# same weights and offset, and the command grammar's dev rates are 36.7 % with 3.5 %.
 MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -100.0, "words": 0.5, "worst": 0.0}
 MARGIN_OFFSET = -65.7
 """The margin at which the confidence is 0.5 (the default threshold)."""
@@ -768,7 +770,12 @@ rejection margin chosen on dev (``tools/calibrate_rejection.py``) rejected 90 % 
 out-of-grammar dev sentences (sample / command grammar) with 4 and 91 % / 43 % with 8. On the command
 grammar the whole recognition took 0.113 x real time with 8 and pocketsphinx's model against 0.095 with 4
 (``bench/bench_speech.py``), and with an adapted one 0.095 against 0.073 - 0.075 (one run of
-``tools/search_settings_dev.py``). 8 was the setting before (see ``PHONE_PENALTY``)."""
+``tools/search_settings_dev.py``). 8 was the setting before (see ``PHONE_PENALTY``). Fewer are faster but
+lose words (``tools/search_settings_dev.py '{"t4": {}, "t2": {"gaussians": 2}, "t3": {"gaussians": 3}}'``,
+table-3.5's grammars, en-us / en-gb): with pocketsphinx's model 0.152 / 0.340 with 4, 0.184 / 0.365 with 2,
+0.156 / 0.344 with 3; adapted 0.000 / 0.004 with 4, 0.016 / 0.004 with 2 or 3; and with 2, 3 of the 52 dev
+commands at 10 dB rejected, none with 4 (``tools/noise_enrollment_dev.py --copies 6 --passes 2 --set
+gaussians=2``)."""
 
 MAX_HMMS = 1500
 """Most HMMs the grammar search keeps active per frame (pocketsphinx's ``maxhmmpf``). The command
@@ -782,7 +789,8 @@ LOOP_DOWNSAMPLING = 1
 """The phone loop scores Gaussians every this many frames with pocketsphinx's model (its ``ds``): every
 frame. On every other frame the loop costs half (0.024 -> 0.014 x real time on dev commands), but the
 margin chosen on dev rejected fewer out-of-grammar sentences (90 % / 40 % on the sample / command grammar
-against 91 % / 43 %, ``tools/calibrate_rejection.py --set loop_downsampling=2``)."""
+against 91 % / 43 %, ``tools/calibrate_rejection.py --set loop_downsampling=2``, with 8 Gaussians; with 4,
+83.0 % / 45.0 % against 90.0 % / 36.7 %, below the target on the sample grammar)."""
 
 ADAPTED_LOOP_DOWNSAMPLING = 2
 """With a speaker adaptation the phone loop scores Gaussians on every other frame and reuses them in
