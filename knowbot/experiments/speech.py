@@ -187,7 +187,9 @@ NOISE_COPIES = 6
 are read once, and each reading is heard with this many draws of the noise. On the development commands
 at 10 dB (``tools/noise_enrollment_dev.py``), word error rate en-us / en-gb with one copy 0.123 / 0.135,
 three 0.090 / 0.123, six 0.078 / 0.123 (with the speech grammar before ``jsgf.ATTACH`` lost "of":
-0.172 / 0.168, 0.115 / 0.148, 0.090 / 0.152); making the model takes 2 min with six against 40 s with one."""
+0.172 / 0.168, 0.115 / 0.148, 0.090 / 0.152); making the model takes 2 min with six against 40 s with one.
+With everything as it is now (two passes, the accent's alignment, denoised recordings), six gave 0.020 /
+0.012 and twelve 0.020 / 0.020 (``--copies 6 12 --passes 2``), in 6 to 7.5 min a model on a slow machine."""
 
 
 NOISE_PASSES = 2
