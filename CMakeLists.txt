@@ -77,15 +77,20 @@ add_library(knowbot_tasks STATIC
   cpp/tasks/miner.cpp)
 target_include_directories(knowbot_tasks PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
 target_compile_options(knowbot_tasks PRIVATE -Wall -Wextra)
+# The recogniser's phone loop (rejection test) on the grammar pass's senone scores: no dependencies.
+add_library(knowbot_speech STATIC cpp/speech/phone_loop.cpp)
+target_include_directories(knowbot_speech PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cpp)
+target_compile_options(knowbot_speech PRIVATE -Wall -Wextra)
 
 # ---- Python extension ------------------------------------------------------------------------
 if(KNOWBOT_BUILD_PYTHON)
   set(PYBIND11_FINDPYTHON ON)
   find_package(pybind11 CONFIG REQUIRED)
   pybind11_add_module(_core MODULE bindings/module.cpp bindings/gridmap.cpp bindings/petri.cpp
-                      bindings/planning.cpp bindings/perception.cpp bindings/sim.cpp bindings/tasks.cpp)
+                      bindings/planning.cpp bindings/perception.cpp bindings/sim.cpp bindings/tasks.cpp
+                      bindings/speech.cpp)
   target_link_libraries(_core PRIVATE knowbot_gridmap knowbot_petri knowbot_planning knowbot_perception knowbot_sim
-                        knowbot_tasks)
+                        knowbot_tasks knowbot_speech)
   install(TARGETS _core LIBRARY DESTINATION knowbot)
   # the knowledge base's Prolog files travel with the package (knowbot.kb looks beside it)
   install(DIRECTORY prolog/ DESTINATION knowbot/prolog FILES_MATCHING PATTERN "*.pl")
@@ -109,6 +114,9 @@ if(KNOWBOT_BUILD_TESTS)
   add_executable(test_tasks tests/cpp/test_tasks.cpp)
   target_link_libraries(test_tasks PRIVATE knowbot_tasks)
   add_test(NAME tasks COMMAND test_tasks)
+  add_executable(test_speech tests/cpp/test_speech.cpp)
+  target_link_libraries(test_speech PRIVATE knowbot_speech)
+  add_test(NAME speech COMMAND test_speech)
 endif()
 
 if(KNOWBOT_BUILD_BENCH)

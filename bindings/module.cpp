@@ -9,6 +9,7 @@ void bind_planning(py::module_& m);
 void bind_perception(py::module_& m);
 void bind_sim(py::module_& m);
 void bind_tasks(py::module_& m);
+void bind_speech(py::module_& m);
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "knowbot's C++ core (private: use the knowbot package)";
@@ -24,4 +25,6 @@ PYBIND11_MODULE(_core, m) {
   bind_sim(sim);
   auto tasks = m.def_submodule("tasks", "Forests of ordered labelled trees, Zaki's format, frequent subtree mining (cpp/tasks)");
   bind_tasks(tasks);
+  auto speech = m.def_submodule("speech", "The recogniser's phone loop on precomputed senone scores (cpp/speech)");
+  bind_speech(speech);
 }

@@ -33,6 +33,7 @@ import subprocess
 import tempfile
 import time
 import wave
+import weakref
 from dataclasses import dataclass, field
 from math import gcd
 from pathlib import Path
@@ -787,7 +788,7 @@ table-3.5's grammars and 0.111 instead of 0.126 on the command grammar (one run 
 
 LOOP_DOWNSAMPLING = 1
 """The phone loop scores Gaussians every this many frames with pocketsphinx's model (its ``ds``): every
-frame. On every other frame the loop costs half (0.024 -> 0.014 x real time on dev commands), but the
+frame, and then the loop runs on the grammar pass's own senone scores (``Recognizer(phone_loop=...)``). On every other frame the loop costs half (0.024 -> 0.014 x real time on dev commands), but the
 margin chosen on dev rejected fewer out-of-grammar sentences (90 % / 40 % on the sample / command grammar
 against 91 % / 43 %, ``tools/calibrate_rejection.py --set loop_downsampling=2``, with 8 Gaussians; with 4,
 83.0 % / 45.0 % against 90.0 % / 36.7 %, below the target on the sample grammar)."""
@@ -897,14 +898,18 @@ class Recognizer:
         max_hmms: most HMMs kept active per frame, pocketsphinx's ``maxhmmpf`` (``MAX_HMMS``).
         loop_downsampling: the phone loop scores Gaussians every this many frames, pocketsphinx's ``ds``
             (``LOOP_DOWNSAMPLING``, ``ADAPTED_LOOP_DOWNSAMPLING`` with a speaker adaptation); the grammar
-            pass scores every frame.
+            pass scores every frame. Above 1 the loop is pocketsphinx's own, on a decoder of its own.
         denoise: take steady background noise out of the audio first
             (:func:`knowbot.language.denoise.denoise`; clean audio passes unchanged). Default: with
             pocketsphinx's model, and with a speaker adaptation made on denoised recordings (its
             manifest's ``denoised``: ``adapt(..., denoise=True)``, the default for noisy ones), not with
             other adaptations.
         phone_loop: also decode each utterance with an unconstrained phone loop and measure the
-            grammar's words against it (default). Without it the scores are relative to each frame's
+            grammar's words against it (default). ``True`` (or ``"scores"``): the loop runs on the senone
+            scores the grammar pass computed (:mod:`knowbot.language.phone_loop`: pocketsphinx's allphone
+            search in the C++ core, the same path and scores as pocketsphinx's own loop but for the first
+            few frames, at a hundredth of its cost); ``"pocketsphinx"``: pocketsphinx's allphone search on
+            a decoder of its own, which scores the audio again (as with ``loop_downsampling`` above 1). Without it the scores are relative to each frame's
             best senone only: one pass instead of two and as good on clean development sentences, but
             in noise nearly every command is rejected (at 10 dB SNR 93.8 % of the rejection
             experiment's in-grammar utterances), as the margin is calibrated with the phone loop.
@@ -926,7 +931,7 @@ class Recognizer:
                  noise_floor: float = NOISE_FLOOR, margin_seconds: float = 0.25, voice: str = "en-us",
                  word_penalty: float = WORD_PENALTY, alt_pronunciations: bool = False,
                  network: str = "minimal", arc_weighting: str = "uniform", phone_penalty: float = PHONE_PENALTY,
-                 gaussians: int = GAUSSIANS, max_hmms: int = MAX_HMMS, phone_loop: bool = True,
+                 gaussians: int = GAUSSIANS, max_hmms: int = MAX_HMMS, phone_loop: bool | str = True,
                  loop_downsampling: int | None = None, denoise: bool | None = None,
                  model: str | os.PathLike | None = None, accent: str | None = "model", **config: Any) -> None:
         from pocketsphinx import Decoder
@@ -938,7 +943,10 @@ class Recognizer:
                                field="arc_weighting")
         self.network = network
         self.arc_weighting = arc_weighting
-        self.phone_loop = bool(phone_loop)
+        if not (isinstance(phone_loop, bool) or isinstance(phone_loop, str) and phone_loop in ("scores", "pocketsphinx")):
+            raise KnowbotError(f"phone_loop must be True, False, 'scores' or 'pocketsphinx', not {phone_loop!r}",
+                               field="phone_loop")
+        self.phone_loop = phone_loop is not False
         self.model = None if model is None else str(model)
         from knowbot.language.adapt import MANIFEST
 
@@ -1015,15 +1023,40 @@ class Recognizer:
         self._accent = accent
         self._variants: dict[str, tuple[str, ...]] = {}
         settings.update(config)
+        # the phone loop on the grammar pass's senone scores (every senone of every frame: compallsen),
+        # which pocketsphinx writes to a file for each utterance; in memory where there is a RAM disk
+        shared = self.phone_loop and phone_loop != "pocketsphinx" and int(loop_downsampling) == 1 \
+            and bool(settings.get("compallsen")) and "senlogdir" not in config
+        #: where the phone loop's input comes from: "scores" (the grammar pass's), "pocketsphinx" (a decoder
+        #: of its own) or None (no loop)
+        self.loop_source = None if not self.phone_loop else "scores" if shared else "pocketsphinx"
+        self._senone_dir: str | None = None
+        self._shared_loop = None
+        self._senones: np.ndarray | None = None
+        if shared:
+            shm = "/dev/shm"
+            self._senone_dir = tempfile.mkdtemp(prefix="knowbot-senones-",
+                                                dir=shm if os.path.isdir(shm) and os.access(shm, os.W_OK) else None)
+            weakref.finalize(self, shutil.rmtree, self._senone_dir, True)
+            settings["senlogdir"] = self._senone_dir
         try:
             self._decoder = Decoder(**settings)
             _apply_feature_settings(self._decoder, settings)
-            # the phone loop on its own decoder, scoring only the senones its search reaches: its search is
-            # the same whatever the grammar, so its scores need no compallsen to mean the same, and
-            # scoring every senone made it the costlier of the two passes (0.067 x real time of 0.157)
+            # pocketsphinx's phone loop on its own decoder, scoring only the senones its search reaches: its
+            # search is the same whatever the grammar, so its scores need no compallsen to mean the same
             self._loop = None
-            if self.phone_loop:
-                loop_settings = dict(settings, compallsen=False, ds=int(loop_downsampling))
+            if shared:
+                from knowbot.language.phone_loop import SharedPhoneLoop
+
+                try:
+                    self._shared_loop = SharedPhoneLoop(self._decoder.config, self._decoder.get_logmath())
+                except KnowbotError:  # a model the loop cannot read (not three-state phones): pocketsphinx's
+                    settings["senlogdir"] = None
+                    self._decoder = Decoder(**settings)
+                    _apply_feature_settings(self._decoder, settings)
+                    self._senone_dir, self.loop_source = None, "pocketsphinx"
+            if self.phone_loop and self._shared_loop is None:
+                loop_settings = dict(settings, compallsen=False, ds=int(loop_downsampling), senlogdir=None)
                 self._loop = Decoder(**loop_settings)
                 _apply_feature_settings(self._loop, loop_settings)
                 self._loop.add_allphone_file(PHONE_LOOP)
@@ -1317,7 +1350,12 @@ class Recognizer:
             return reject("no speech: the grammar path is all silence")
         if self._active is not None and name != self._active:
             self._decoder.activate_search(self._active)
-        phone_segs = self._decode(x, PHONE_LOOP)[2] if self.phone_loop else []
+        if self._shared_loop is not None:
+            phone_segs = self._shared_loop.decode(self._senones)
+        elif self._loop is not None:
+            phone_segs = self._decode(x, PHONE_LOOP)[2]
+        else:
+            phone_segs = []
         scores, word_scores = _measure(hyp[1], nfr, segs, phone_segs, _loud_frames(x, nfr))
         words = tuple(Word(w.text, w.start, w.end, round(s, 2)) for w, s in zip(words, word_scores))
         conf = self.confidence(scores)
@@ -1333,9 +1371,17 @@ class Recognizer:
         # a fresh front end for every utterance: its noise estimate carried over from the previous one, so
         # the same audio scored differently as the first utterance and later (margin -67.4, then -65.8)
         d.reinit_feat()
-        d.start_utt()
-        d.process_raw(x.tobytes(), False, True)
-        d.end_utt()
+        shared = self._senone_dir is not None and d is self._decoder
+        if shared:
+            os.makedirs(self._senone_dir, exist_ok=True)  # a temporary-file cleaner may have removed it
+        try:
+            d.start_utt()
+            d.process_raw(x.tobytes(), False, True)
+            d.end_utt()
+        except RuntimeError as e:
+            raise KnowbotError(f"pocketsphinx could not decode the utterance: {e}") from None
+        if shared:
+            self._senones = self._read_senones()
         h = d.hyp()
         nfr = d.n_frames()
         if h is None or not h.hypstr and search != PHONE_LOOP:
@@ -1345,6 +1391,19 @@ class Recognizer:
         segs = [(s.word, s.start_frame, s.end_frame, lm.log(s.ascore) if s.ascore > 0 else -(2 ** 31))
                 for s in d.seg()]
         return (h.hypstr, float(score)), nfr, segs
+
+    def _read_senones(self) -> np.ndarray:
+        """The senone scores the grammar pass just wrote (one file per utterance; removed once read)."""
+        from knowbot.language.phone_loop import read_senone_scores
+
+        files = sorted(Path(self._senone_dir).glob("*.sen"))
+        if not files:
+            raise KnowbotError("pocketsphinx wrote no senone scores for the phone loop", path=self._senone_dir)
+        try:
+            return read_senone_scores(files[-1], self._shared_loop.phones.n_senones)
+        finally:
+            for f in files:
+                f.unlink(missing_ok=True)
 
     @staticmethod
     def margin(scores: Mapping[str, float], weights: Mapping[str, float] | None = None) -> float:

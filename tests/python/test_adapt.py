@@ -163,7 +163,7 @@ def test_an_adaptation_has_its_own_defaults(gb_model):
     assert rec.margin_weights == speech.ADAPTED_MARGIN_WEIGHTS  # adapted on clean prompts
     mine = Recognizer({"commands": GRAMMAR}, model=out, gaussians=8, loop_downsampling=1, denoise=True)
     assert mine.margin_offset == speech.ADAPTED_MARGIN_OFFSET
-    assert (mine._decoder.config["topn"], mine._loop.config["ds"], mine.denoise) == (8, 1, True)
+    assert (mine._decoder.config["topn"], mine.loop_source, mine.denoise) == (8, "scores", True)
     base = Recognizer({"commands": GRAMMAR})
     assert (base._decoder.config["topn"], base._loop.config["ds"], base.margin_offset, base.denoise) == \
         (speech.GAUSSIANS, speech.LOOP_DOWNSAMPLING, speech.MARGIN_OFFSET, True)

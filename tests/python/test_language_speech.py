@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import wave
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -127,20 +128,35 @@ def test_decoder_settings_are_the_ones_given():
     # every senone scored (scores comparable across grammars), pip, topn, maxhmmpf as documented
     assert d["compallsen"] is True and abs(d["pip"] - 0.5) < 1e-9 and d["topn"] == 4 and d["maxhmmpf"] == 1500
     assert d["ds"] == 1
-    # the phone loop: only the senones it reaches (a speaker adaptation's defaults: test_adapt.py)
-    loop = Recognizer(g)._loop.config
-    assert loop["compallsen"] is False and loop["ds"] == 1 and loop["topn"] == 4
+    # the phone loop: on the grammar pass's senone scores, written to a file of its own for each utterance
+    r1 = Recognizer(g)
+    here = Path(r1._decoder.config["senlogdir"])
+    assert r1.loop_source == "scores" and r1._loop is None
+    assert here.is_dir() and here.name.startswith("knowbot-senones-")
+    del r1  # the directory goes with the recogniser
+    import gc
+
+    gc.collect()
+    assert not here.exists()
+    # or pocketsphinx's own, on its own decoder scoring only the senones it reaches (a speaker
+    # adaptation's defaults: test_adapt.py)
+    own = Recognizer(g, phone_loop="pocketsphinx")
+    loop = own._loop.config
+    assert own.loop_source == "pocketsphinx" and own._decoder.config["senlogdir"] is None
+    assert loop["compallsen"] is False and loop["ds"] == 1 and loop["topn"] == 4 and loop["senlogdir"] is None
     r3 = Recognizer(g, phone_penalty=1.0, gaussians=8, max_hmms=10000, loop_downsampling=2)
     c3 = r3._decoder.config
     assert abs(c3["pip"] - 1.0) < 1e-9 and c3["topn"] == 8 and c3["maxhmmpf"] == 10000
-    assert r3._loop.config["ds"] == 2 and r3._loop.config["topn"] == 8
+    assert r3._loop.config["ds"] == 2 and r3._loop.config["topn"] == 8 and r3.loop_source == "pocketsphinx"
     assert r3.phone_loop is True and Recognizer(g, phone_loop=False).phone_loop is False
+    assert Recognizer(g, phone_loop=False).loop_source is None
     with pytest.raises(KnowbotError, match="phone_penalty"):
         Recognizer(g, phone_penalty=2.0)
     with pytest.raises(KnowbotError, match="gaussians"):
         Recognizer(g, gaussians=0)
     for bad in ({"phone_penalty": "0.5"}, {"gaussians": "eight"}, {"max_hmms": 2.5}, {"max_hmms": 50},
-                {"loop_downsampling": 0}, {"loop_downsampling": 5}, {"loop_downsampling": 1.5}):
+                {"loop_downsampling": 0}, {"loop_downsampling": 5}, {"loop_downsampling": 1.5},
+                {"phone_loop": "kaldi"}, {"phone_loop": 1.0}):
         with pytest.raises(KnowbotError, match=next(iter(bad))):
             Recognizer(g, **bad)
 
