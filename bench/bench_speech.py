@@ -1,5 +1,6 @@
 """Speech benchmark: recognition real-time factor (both passes: the JSGF grammar and the phone loop used
-for rejection) and espeak-ng synthesis speed. Writes bench/results/speech.json.
+for rejection, which runs on the grammar pass's senone scores; pocketsphinx's own loop alongside for
+comparison) and espeak-ng synthesis speed. Writes bench/results/speech.json.
 
     .venv/bin/python bench/bench_speech.py [--out bench/results/speech.json] [--repeats 3]
 
@@ -56,9 +57,13 @@ def main() -> int:
         synth_audio += len(x) / 16000
         audio.append(np.concatenate([pad, x, pad]))
 
-    # recognition speed (CPU time of this process: pocketsphinx runs in it, single-threaded)
-    cpu = wall = seconds = 0.0
+    # recognition speed (CPU time of this process: pocketsphinx runs in it, single-threaded), interleaved
+    # with the same recogniser on pocketsphinx's own phone loop (a decoder of its own that scores the audio
+    # again), so that the two are compared within one run on this shared machine
+    own = Recognizer({"commands": jsgf}, phone_loop="pocketsphinx")
+    cpu = wall = seconds = own_cpu = 0.0
     per = []
+    same = 0
     for x in audio:
         for _ in range(args.repeats):
             w0, c0 = time.perf_counter(), time.process_time()
@@ -68,6 +73,10 @@ def main() -> int:
             cpu += c
             seconds += r.seconds
             per.append(c / r.seconds)
+            c0 = time.process_time()
+            r2 = own.recognize(x)
+            own_cpu += time.process_time() - c0
+        same += (r.text, r.rejected) == (r2.text, r2.rejected)
     doc = {
         "benchmark": "speech",
         "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
@@ -79,7 +88,12 @@ def main() -> int:
         "recognition": {"audio_seconds": round(seconds, 2), "cpu_seconds": round(cpu, 3), "wall_seconds": round(wall, 3),
                         "real_time_factor_cpu": round(cpu / seconds, 4), "real_time_factor_wall": round(wall / seconds, 4),
                         "real_time_factor_cpu_p95": round(float(np.percentile(per, 95)), 4),
-                        "target": "< 0.1 x real time on one core"},
+                        "target": "< 0.1 x real time on one core", "phone_loop": rec.loop_source},
+        "recognition_pocketsphinx_loop": {
+            "note": "the same utterances, interleaved, with Recognizer(phone_loop='pocketsphinx')",
+            "cpu_seconds": round(own_cpu, 3), "real_time_factor_cpu": round(own_cpu / seconds, 4),
+            "x_slower_than_the_shared_loop": round(own_cpu / cpu, 2),
+            "same_outcome": f"{same} of {len(audio)} utterances (text and rejection)"},
         "synthesis": {"audio_seconds": round(synth_audio, 2), "wall_seconds": round(synth_wall, 3),
                       "real_time_factor_wall": round(synth_wall / synth_audio, 4),
                       "x_faster_than_real_time": round(synth_audio / synth_wall, 1),
@@ -143,7 +157,8 @@ def main() -> int:
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=2) + "\n")
     print(f"recognition: {cpu:.2f} s CPU for {seconds:.1f} s of audio = {cpu / seconds:.3f} x real time "
-          f"(wall {wall / seconds:.3f}, p95 {doc['recognition']['real_time_factor_cpu_p95']:.3f}); "
+          f"(wall {wall / seconds:.3f}, p95 {doc['recognition']['real_time_factor_cpu_p95']:.3f}; with pocketsphinx's "
+          f"phone loop {own_cpu / seconds:.3f}, the same outcome on {same} of {len(audio)}); "
           f"synthesis: {synth_audio / synth_wall:.0f} x faster than real time; -> {args.out}")
     return 0
 

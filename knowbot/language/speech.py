@@ -2,8 +2,9 @@
 
 Recognition (:class:`Recognizer`) decodes an utterance on the active JSGF grammar, then measures how
 well the grammar's path explains the audio: its acoustic scores per frame, which pocketsphinx gives
-relative to the best of all the acoustic model's states in each frame (an unconstrained reference;
-optionally an unconstrained phone loop run on the same audio), so an utterance outside the grammar
+relative to the best of all the acoustic model's states in each frame, against an unconstrained loop of
+phones over the same frames (run on the grammar pass's own senone scores:
+:mod:`knowbot.language.phone_loop`), so an utterance outside the grammar
 (which a grammar search always forces onto some sentence of the grammar) is *rejected* with a reason
 instead of being taken for a command. Longer recordings and
 streams are split into utterances by pocketsphinx's voice-activity endpointer
@@ -704,7 +705,9 @@ _FILLER = re.compile(r"^(<.*>|\[.*\]|\+\+.*\+\+|\(NULL\))$")
 # out-of-grammar utterances rejected with 3.8 % of in-grammar ones (sample grammar), 40.0 % with
 # 3.6 % (command grammar); with 8 Gaussians the same weights, offset -62.7: 91.0 % / 3.8 %, 43.3 % / 3.6 %.
 # With the speech grammar as it is now (one spelling per word, ``jsgf.SPELLINGS``) the tool chooses the
-# same weights and offset, and the command grammar's dev rates are 36.7 % with 3.5 %.
+# same weights and offset, and the command grammar's dev rates are 36.7 % with 3.5 %. With the phone loop on
+# the grammar pass's senone scores (``Recognizer(phone_loop=...)``) it chooses them again, with the same
+# rates: 90.0 % / 3.8 % and 36.7 % / 3.5 %.
 MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -100.0, "words": 0.5, "worst": 0.0}
 MARGIN_OFFSET = -65.7
 """The margin at which the confidence is 0.5 (the default threshold)."""
@@ -715,24 +718,27 @@ MARGIN_SCALE = 3.0
 # knowbot.language.adapt): its in-grammar paths score much closer to the phone loop, so the measurements
 # separate differently. Chosen by ``tools/calibrate_rejection.py --adapted`` on the same development
 # sentences, each voice recognised with its model adapted on the enrollment prompts (clean), with
-# GAUSSIANS, ADAPTED_LOOP_DOWNSAMPLING and MAX_HMMS: 94.0 % of out-of-grammar utterances rejected
-# with 3.8 % of in-grammar ones on the sample grammar's dev, 88.3 % with 0.0 % on the command grammar's
-# (with 8 Gaussians, the loop on every frame and 3000 HMMs, the same weights and offset gave 98.0 % / 3.8 %
-# and 91.7 % / 3.6 %).
-ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": -200.0, "words": 0.25,
+# GAUSSIANS, MAX_HMMS and the phone loop on every frame, on the grammar pass's scores
+# (ADAPTED_LOOP_DOWNSAMPLING): 100.0 % of out-of-grammar utterances rejected with 3.8 % of in-grammar ones
+# on the sample grammar's dev, 96.7 % with 3.5 % on the command grammar's. (With the loop on every other
+# frame, on a decoder of its own, the tool had chosen absorbed -200, words 0.25, offset -13.7: 94.0 % /
+# 3.8 % and 88.3 % / 0.0 %.)
+ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": 0.0, "words": 0.25,
                                             "worst": 0.0}
-ADAPTED_MARGIN_OFFSET = -13.7
+ADAPTED_MARGIN_OFFSET = -12.2
 
 # A model adapted for noise (knowbot.language.adapt with ``noise_db``: the enrollment prompts clean plus
 # noisy copies) hears noisy speech, where the measurements separate differently again: the grammar path and
 # the phone loop both fall, and near misses score like commands. Chosen by
 # ``tools/calibrate_rejection.py --adapted DIR --noise-db 10`` on the sample grammar's dev sentences with
 # white noise at 10 dB, each voice recognised with its model adapted for that noise (NOISE_COPIES copies,
-# NOISE_PASSES passes): 98.0 % of out-of-grammar utterances rejected with 3.8 % of in-grammar ones, where
-# ADAPTED_MARGIN_* rejected 77.0 % with 2.5 %.
-ADAPTED_NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": -50.0, "words": 0.0,
-                                                  "worst": 0.5}
-ADAPTED_NOISY_MARGIN_OFFSET = -56.0
+# NOISE_PASSES passes), the phone loop as for ADAPTED_MARGIN_*: 100.0 % of out-of-grammar utterances
+# rejected with 3.8 % of in-grammar ones, where ADAPTED_MARGIN_* rejected 92.0 % with 10.0 %. (With the
+# loop on every other frame the tool had chosen glob 0.5, absorbed -50, worst 0.5, offset -56.0: 98.0 % /
+# 3.8 %.)
+ADAPTED_NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": 0.0, "words": 0.0,
+                                                  "worst": 0.0}
+ADAPTED_NOISY_MARGIN_OFFSET = -20.2
 
 
 NOISE_FLOOR = 30.0
@@ -788,15 +794,17 @@ table-3.5's grammars and 0.111 instead of 0.126 on the command grammar (one run 
 
 LOOP_DOWNSAMPLING = 1
 """The phone loop scores Gaussians every this many frames with pocketsphinx's model (its ``ds``): every
-frame, and then the loop runs on the grammar pass's own senone scores (``Recognizer(phone_loop=...)``). On every other frame the loop costs half (0.024 -> 0.014 x real time on dev commands), but the
+frame, and then the loop runs on the grammar pass's own senone scores (``Recognizer(phone_loop=...)``),
+which costs it nearly nothing (the figures below are of the loop on a decoder of its own). On every other frame the loop costs half (0.024 -> 0.014 x real time on dev commands), but the
 margin chosen on dev rejected fewer out-of-grammar sentences (90 % / 40 % on the sample / command grammar
 against 91 % / 43 %, ``tools/calibrate_rejection.py --set loop_downsampling=2``, with 8 Gaussians; with 4,
 83.0 % / 45.0 % against 90.0 % / 36.7 %, below the target on the sample grammar)."""
 
-ADAPTED_LOOP_DOWNSAMPLING = 2
-"""With a speaker adaptation the phone loop scores Gaussians on every other frame and reuses them in
-between: its scores are only the reference the margin compares the grammar path with, and with an
-adapted model's sharper scores the margin chosen on dev separates as well (``ADAPTED_MARGIN_OFFSET``)."""
+ADAPTED_LOOP_DOWNSAMPLING = 1
+"""With a speaker adaptation too the phone loop takes every frame, on the grammar pass's senone scores.
+On a decoder of its own it scored Gaussians on every other frame (2) to save time; the loop on every frame
+costs nothing now, and the margins chosen with it reject more on dev (``ADAPTED_MARGIN_OFFSET``,
+``ADAPTED_NOISY_MARGIN_OFFSET``)."""
 
 
 def _apply_feature_settings(decoder: Any, settings: Mapping[str, Any]) -> None:
@@ -909,8 +917,9 @@ class Recognizer:
             scores the grammar pass computed (:mod:`knowbot.language.phone_loop`: pocketsphinx's allphone
             search in the C++ core, the same path and scores as pocketsphinx's own loop but for the first
             few frames, at a hundredth of its cost); ``"pocketsphinx"``: pocketsphinx's allphone search on
-            a decoder of its own, which scores the audio again (as with ``loop_downsampling`` above 1). Without it the scores are relative to each frame's
-            best senone only: one pass instead of two and as good on clean development sentences, but
+            a decoder of its own, which scores the audio again (as with ``loop_downsampling`` above 1, or
+            ``compallsen`` off). ``False``: no loop; the scores are relative to each frame's best senone
+            only, as good on clean development sentences, but
             in noise nearly every command is rejected (at 10 dB SNR 93.8 % of the rejection
             experiment's in-grammar utterances), as the margin is calibrated with the phone loop.
         model: an acoustic model directory, or a speaker adaptation made by

@@ -158,15 +158,17 @@ def test_an_adaptation_has_its_own_defaults(gb_model):
     out, _ = gb_model
     rec = Recognizer({"commands": GRAMMAR}, model=out)
     assert rec._decoder.config["topn"] == speech.GAUSSIANS == 4
-    assert rec._loop.config["ds"] == speech.ADAPTED_LOOP_DOWNSAMPLING == 2
+    assert rec.loop_source == "scores" and speech.ADAPTED_LOOP_DOWNSAMPLING == 1
+    two = Recognizer({"commands": GRAMMAR}, model=out, loop_downsampling=2)  # pocketsphinx's, every other frame
+    assert two.loop_source == "pocketsphinx" and two._loop.config["ds"] == 2
     assert (rec.margin_offset, rec.denoise, rec.accent) == (speech.ADAPTED_MARGIN_OFFSET, False, None)
     assert rec.margin_weights == speech.ADAPTED_MARGIN_WEIGHTS  # adapted on clean prompts
     mine = Recognizer({"commands": GRAMMAR}, model=out, gaussians=8, loop_downsampling=1, denoise=True)
     assert mine.margin_offset == speech.ADAPTED_MARGIN_OFFSET
     assert (mine._decoder.config["topn"], mine.loop_source, mine.denoise) == (8, "scores", True)
     base = Recognizer({"commands": GRAMMAR})
-    assert (base._decoder.config["topn"], base._loop.config["ds"], base.margin_offset, base.denoise) == \
-        (speech.GAUSSIANS, speech.LOOP_DOWNSAMPLING, speech.MARGIN_OFFSET, True)
+    assert (base._decoder.config["topn"], base.loop_source, base.margin_offset, base.denoise) == \
+        (speech.GAUSSIANS, "scores", speech.MARGIN_OFFSET, True)
 
 
 
