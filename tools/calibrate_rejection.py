@@ -13,7 +13,7 @@ utterances (summed over the grammars) while rejecting at most --max-false of the
 sentences (`knowbot experiments run rejection`) and table-3.5's commands are not looked at.
 
     .venv/bin/python tools/calibrate_rejection.py [--max-false 0.04] [--grammars sample,commands] [--json cases.json]
-    .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled   # ADAPTED_MARGIN_OFFSET
+    .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --max-false 0.02  # ADAPTED_MARGIN_*
     .venv/bin/python tools/calibrate_rejection.py --set loop_downsampling=2  # with other Recognizer settings
     .venv/bin/python tools/calibrate_rejection.py --set 'accent="voice"'  # each voice with its accent
     .venv/bin/python tools/calibrate_rejection.py --from-json cases.json [--adapted x]  # choose again, no recognition
@@ -26,7 +26,10 @@ adapted for that noise (the prompts clean plus NOISE_COPIES noisy copies in NOIS
 experiment's noisy rows), and the margin of models adapted for noise (ADAPTED_NOISY_MARGIN_*) is chosen on
 them alone; the tool also prints what the clean margin did there.
 
-    .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --noise-db 10 [--reuse]
+    .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --noise-db 10 --max-false 0.02 [--reuse]
+
+The adapted margins are chosen with --max-false 0.02: their out-of-grammar rejection is 100 % on the sample
+grammar's dev at 4 % and at 2 %, and at 4 % (three of 80 dev commands) the held-out ones went over 5 %.
 
 Without --adapted, --noise-db measures what a margin of its own would do for pocketsphinx's model on
 noisy speech (``--grammars sample --noise-db 10``): on dev at 10 dB the best of the grid rejected 73.0 % of

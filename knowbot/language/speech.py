@@ -719,26 +719,30 @@ MARGIN_SCALE = 3.0
 # separate differently. Chosen by ``tools/calibrate_rejection.py --adapted`` on the same development
 # sentences, each voice recognised with its model adapted on the enrollment prompts (clean), with
 # GAUSSIANS, MAX_HMMS and the phone loop on every frame, on the grammar pass's scores
-# (ADAPTED_LOOP_DOWNSAMPLING): 100.0 % of out-of-grammar utterances rejected with 3.8 % of in-grammar ones
-# on the sample grammar's dev, 96.7 % with 3.5 % on the command grammar's. (With the loop on every other
-# frame, on a decoder of its own, the tool had chosen absorbed -200, words 0.25, offset -13.7: 94.0 % /
-# 3.8 % and 88.3 % / 0.0 %.)
-ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.0, "absorbed": 0.0, "words": 0.25,
+# (ADAPTED_LOOP_DOWNSAMPLING), allowing 2 % of in-grammar ones rejected on each grammar
+# (``--max-false 0.02``; pocketsphinx's model takes 4 %, below which it rejects too few): 100.0 % of
+# out-of-grammar utterances rejected with 1.2 % of in-grammar ones on the sample grammar's dev, 95.0 % with
+# 1.2 % on the command grammar's. With 4 % the tool chose words 0.25 alone, offset -12.2: 100.0 % / 3.8 %
+# and 96.7 % / 3.5 % on dev, but 5.0 % of the rejection experiment's in-grammar utterances rejected (and
+# the noisy margin chosen so, 7.5 % at 10 dB, over the target): on 80 dev commands 4 % is three, and the
+# edge of the quantile moved on held-out ones. (With the loop on every other frame, on a decoder of its
+# own, it had chosen absorbed -200, words 0.25, offset -13.7: 94.0 % / 3.8 % and 88.3 % / 0.0 %.)
+ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": 0.0, "words": 0.25,
                                             "worst": 0.0}
-ADAPTED_MARGIN_OFFSET = -12.2
+ADAPTED_MARGIN_OFFSET = -36.5
 
 # A model adapted for noise (knowbot.language.adapt with ``noise_db``: the enrollment prompts clean plus
 # noisy copies) hears noisy speech, where the measurements separate differently again: the grammar path and
 # the phone loop both fall, and near misses score like commands. Chosen by
 # ``tools/calibrate_rejection.py --adapted DIR --noise-db 10`` on the sample grammar's dev sentences with
 # white noise at 10 dB, each voice recognised with its model adapted for that noise (NOISE_COPIES copies,
-# NOISE_PASSES passes), the phone loop as for ADAPTED_MARGIN_*: 100.0 % of out-of-grammar utterances
-# rejected with 3.8 % of in-grammar ones, where ADAPTED_MARGIN_* rejected 92.0 % with 10.0 %. (With the
-# loop on every other frame the tool had chosen glob 0.5, absorbed -50, worst 0.5, offset -56.0: 98.0 % /
-# 3.8 %.)
+# NOISE_PASSES passes), the phone loop and ``--max-false 0.02`` as for ADAPTED_MARGIN_*: 100.0 % of
+# out-of-grammar utterances rejected with 1.2 % of in-grammar ones. (With 4 %: glob 0.5 alone, offset
+# -20.2, 100.0 % / 3.8 % on dev. With the loop on every other frame the tool had chosen glob 0.5, absorbed
+# -50, worst 0.5, offset -56.0: 98.0 % / 3.8 %.)
 ADAPTED_NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": 0.0, "words": 0.0,
-                                                  "worst": 0.0}
-ADAPTED_NOISY_MARGIN_OFFSET = -20.2
+                                                  "worst": 0.1}
+ADAPTED_NOISY_MARGIN_OFFSET = -28.6
 
 
 NOISE_FLOOR = 30.0
@@ -795,10 +799,11 @@ table-3.5's grammars and 0.111 instead of 0.126 on the command grammar (one run 
 LOOP_DOWNSAMPLING = 1
 """The phone loop scores Gaussians every this many frames with pocketsphinx's model (its ``ds``): every
 frame, and then the loop runs on the grammar pass's own senone scores (``Recognizer(phone_loop=...)``),
-which costs it nearly nothing (the figures below are of the loop on a decoder of its own). On every other frame the loop costs half (0.024 -> 0.014 x real time on dev commands), but the
-margin chosen on dev rejected fewer out-of-grammar sentences (90 % / 40 % on the sample / command grammar
-against 91 % / 43 %, ``tools/calibrate_rejection.py --set loop_downsampling=2``, with 8 Gaussians; with 4,
-83.0 % / 45.0 % against 90.0 % / 36.7 %, below the target on the sample grammar)."""
+which costs it nearly nothing. The figures below are of pocketsphinx's loop on a decoder of its own: on
+every other frame it cost half (0.024 -> 0.014 x real time on dev commands), but the margin chosen on dev
+rejected fewer out-of-grammar sentences (90 % / 40 % on the sample / command grammar against 91 % / 43 %,
+``tools/calibrate_rejection.py --set loop_downsampling=2``, with 8 Gaussians; with 4, 83.0 % / 45.0 %
+against 90.0 % / 36.7 %, below the target on the sample grammar)."""
 
 ADAPTED_LOOP_DOWNSAMPLING = 1
 """With a speaker adaptation too the phone loop takes every frame, on the grammar pass's senone scores.
@@ -952,7 +957,8 @@ class Recognizer:
                                field="arc_weighting")
         self.network = network
         self.arc_weighting = arc_weighting
-        if not (isinstance(phone_loop, bool) or isinstance(phone_loop, str) and phone_loop in ("scores", "pocketsphinx")):
+        if not (isinstance(phone_loop, bool)
+                or isinstance(phone_loop, str) and phone_loop in ("scores", "pocketsphinx")):
             raise KnowbotError(f"phone_loop must be True, False, 'scores' or 'pocketsphinx', not {phone_loop!r}",
                                field="phone_loop")
         self.phone_loop = phone_loop is not False
