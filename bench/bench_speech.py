@@ -24,6 +24,7 @@ import numpy as np
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from knowbot.experiments.speech import PAD_SECONDS, command_grammar, load_sentences  # noqa: E402
+from knowbot.language.fsg import compile_jsgf  # noqa: E402
 from knowbot.language.speech import Recognizer, espeak_available, synthesize  # noqa: E402
 
 
@@ -144,10 +145,12 @@ def main() -> int:
                             per2.append(c / r.seconds)
                         right += r.text == t
                     name = f"recognition_{key}" + ("" if model is None else "_adapted")
+                    net = compile_jsgf(grammar)
                     doc[name] = {
                         "grammar": big_source if key == "command_grammar" else
                         "table-3.5's: the command rules with the corpus's names (knowbot.experiments.language.corpus_lexicon)",
-                        "grammar_bytes": len(grammar), "model": mname, "setup_seconds": round(setup2, 2),
+                        "grammar_bytes": len(grammar), "network_states": net.n_states, "network_arcs": len(net.arcs),
+                        "model": mname, "setup_seconds": round(setup2, 2),
                         "utterances": len(cmds), "repeats": args.repeats, "audio_seconds": round(s2, 2),
                         "cpu_seconds": round(c2, 3), "real_time_factor_cpu": round(c2 / s2, 4) if s2 else None,
                         "real_time_factor_cpu_p95": round(float(np.percentile(per2, 95)), 4) if per2 else None,
