@@ -1049,9 +1049,7 @@ class Recognizer:
         self._shared_loop = None
         self._senones: np.ndarray | None = None
         if shared:
-            shm = "/dev/shm"
-            self._senone_dir = tempfile.mkdtemp(prefix="knowbot-senones-",
-                                                dir=shm if os.path.isdir(shm) and os.access(shm, os.W_OK) else None)
+            self._senone_dir = tempfile.mkdtemp(prefix="knowbot-senones-", dir=_senone_parent(self.max_seconds))
             weakref.finalize(self, shutil.rmtree, self._senone_dir, True)
             settings["senlogdir"] = self._senone_dir
         try:
@@ -1434,6 +1432,21 @@ class Recognizer:
         ``ADAPTED_NOISY_MARGIN_*``)."""
         z = (self.margin(scores, self.margin_weights) - self.margin_offset) / MARGIN_SCALE
         return 1.0 / (1.0 + math.exp(-max(-50.0, min(50.0, z))))
+
+
+def _senone_parent(max_seconds: float) -> str | None:
+    """Where the grammar pass writes its senone scores: the RAM disk when it has room for the longest
+    utterance (2 bytes a senone, about 10 kB a frame with pocketsphinx's model; a container's /dev/shm
+    can be as small as 64 MB), else the temporary directory."""
+    shm = "/dev/shm"
+    need = 2 * int(max_seconds * 100 * 2 * 16384)  # twice the file of a 16384-senone model
+    try:
+        st = os.statvfs(shm)
+        if os.path.isdir(shm) and os.access(shm, os.W_OK) and st.f_bavail * st.f_frsize >= need:
+            return shm
+    except OSError:
+        pass
+    return None
 
 
 def _strip_alt(word: str) -> str:

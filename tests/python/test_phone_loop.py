@@ -150,3 +150,21 @@ def test_a_model_the_loop_cannot_read_falls_back_on_pocketsphinxs(monkeypatch):
     assert rec.loop_source == "pocketsphinx" and rec._decoder.config["senlogdir"] is None
     r = rec.recognize(synthesize("go to the kitchen"))
     assert r.text == "go to the kitchen" and not r.rejected and r.scores["glob"] > r.scores["score"]
+
+
+def test_the_senone_files_go_to_the_ram_disk_only_when_it_has_room(monkeypatch):
+    import os
+
+    from knowbot.language import speech
+
+    class Small:
+        f_bavail, f_frsize = 1000, 4096   # 4 MB: a small container's /dev/shm
+
+    class Big:
+        f_bavail, f_frsize = 10 ** 7, 4096
+
+    monkeypatch.setattr(os, "statvfs", lambda p: Small())
+    assert speech._senone_parent(60.0) is None      # the temporary directory
+    monkeypatch.setattr(os, "statvfs", lambda p: Big())
+    if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK):
+        assert speech._senone_parent(60.0) == "/dev/shm"
