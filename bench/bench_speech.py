@@ -25,7 +25,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from knowbot.experiments.speech import PAD_SECONDS, command_grammar, load_sentences  # noqa: E402
 from knowbot.language.fsg import compile_jsgf  # noqa: E402
-from knowbot.language.speech import Recognizer, espeak_available, synthesize  # noqa: E402
+from knowbot.language.speech import MARGIN_SCALE, Recognizer, espeak_available, synthesize  # noqa: E402
 
 
 def main() -> int:
@@ -65,6 +65,7 @@ def main() -> int:
     cpu = wall = seconds = own_cpu = 0.0
     per = []
     same = 0
+    moved = []  # how far the rejection margin moved between the two loops
     for x in audio:
         for _ in range(args.repeats):
             w0, c0 = time.perf_counter(), time.process_time()
@@ -78,6 +79,8 @@ def main() -> int:
             r2 = own.recognize(x)
             own_cpu += time.process_time() - c0
         same += (r.text, r.rejected) == (r2.text, r2.rejected)
+        if r.scores and r2.scores:
+            moved.append(abs(rec.margin(r.scores, rec.margin_weights) - own.margin(r2.scores, own.margin_weights)))
     doc = {
         "benchmark": "speech",
         "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
@@ -94,7 +97,10 @@ def main() -> int:
             "note": "the same utterances, interleaved, with Recognizer(phone_loop='pocketsphinx')",
             "cpu_seconds": round(own_cpu, 3), "real_time_factor_cpu": round(own_cpu / seconds, 4),
             "x_slower_than_the_shared_loop": round(own_cpu / cpu, 2),
-            "same_outcome": f"{same} of {len(audio)} utterances (text and rejection)"},
+            "same_outcome": f"{same} of {len(audio)} utterances (text and rejection)",
+            "margin_moved_mean": round(float(np.mean(moved)), 3) if moved else None,
+            "margin_moved_max": round(float(np.max(moved)), 3) if moved else None,
+            "margin_scale": MARGIN_SCALE},
         "synthesis": {"audio_seconds": round(synth_audio, 2), "wall_seconds": round(synth_wall, 3),
                       "real_time_factor_wall": round(synth_wall / synth_audio, 4),
                       "x_faster_than_real_time": round(synth_audio / synth_wall, 1),

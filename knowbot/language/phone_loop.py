@@ -8,7 +8,7 @@ that file and runs pocketsphinx's allphone search (context-independent phones, n
 on it in the C++ core (``cpp/speech/phone_loop.cpp``), step for step as pocketsphinx does, each frame
 renormalised to the best senone of the phones active in it as pocketsphinx does when it scores only
 those. Its segments are those of pocketsphinx's own phone loop on the same audio
-(``tests/test_phone_loop.py`` compares them), at a fraction of its cost: pocketsphinx's loop evaluates
+(``tests/python/test_phone_loop.py`` compares them), at a fraction of its cost: pocketsphinx's loop evaluates
 every Gaussian codebook of the model again.
 
 The model's context-independent phones come from its ``mdef`` (binary, as pocketsphinx's models ship it,
