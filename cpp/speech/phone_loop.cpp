@@ -159,7 +159,9 @@ PhoneLoop::PhoneLoop(const std::vector<std::array<int, 3>>& senones,
       }
     }
   }
-  insertion_ = static_cast<int>(logmathLog(s.insertion, s.logBase) * s.languageWeight) >> kShift;
+  // allphone_search_t keeps the language weight in an int32: 6.5 is 6 there
+  const int lw = static_cast<int>(s.languageWeight);
+  insertion_ = static_cast<int>(logmathLog(s.insertion, s.logBase) * lw) >> kShift;
   beam_ = logmathLog(s.beam, s.logBase) >> kShift;
   phoneBeam_ = logmathLog(s.phoneBeam, s.logBase) >> kShift;
 }

@@ -42,7 +42,8 @@ struct PhoneLoopSettings {
   double phoneBeam = 1e-48;
   /** \brief Phone insertion probability (pip), in (0, 1]. */
   double insertion = 1.0;
-  /** \brief Language weight (lw) applied to the insertion probability. */
+  /** \brief Language weight (lw) applied to the insertion probability; pocketsphinx's allphone search
+   *  keeps it as an integer (6.5 becomes 6), and so does this. */
   double languageWeight = 6.5;
   /** \brief Floor of non-zero transition probabilities (tmatfloor). */
   double transitionFloor = 1e-4;

@@ -7,9 +7,9 @@ every frame (pocketsphinx's ``compallsen``) and writes those scores to a file wh
 that file and runs pocketsphinx's allphone search (context-independent phones, no phone language model)
 on it in the C++ core (``cpp/speech/phone_loop.cpp``), step for step as pocketsphinx does, each frame
 renormalised to the best senone of the phones active in it as pocketsphinx does when it scores only
-those. Its segments are those of pocketsphinx's own phone loop on the same audio
-(``tests/python/test_phone_loop.py`` compares them), at a fraction of its cost: pocketsphinx's loop evaluates
-every Gaussian codebook of the model again.
+those. Its segments and their scores are those of pocketsphinx's own phone loop on the same audio
+(``tests/python/test_phone_loop.py`` compares them), without scoring the audio again: pocketsphinx's loop
+evaluates every Gaussian codebook of the model a second time.
 
 The model's context-independent phones come from its ``mdef`` (binary, as pocketsphinx's models ship it,
 or text) and ``transition_matrices`` (Sphinx-3 binary).
@@ -163,6 +163,8 @@ def read_model_phones(mdef: str | os.PathLike, transitions: str | os.PathLike) -
             senones = np.array(sen, np.int32)
     except (struct.error, ValueError, IndexError) as e:
         raise KnowbotError(f"a model definition that cannot be parsed ({e})", path=str(p)) from None
+    if not names:
+        raise KnowbotError("a model definition without phones", path=str(p))
     tm = read_transitions(transitions)
     if tm.shape[1:] != (3, 4):
         raise KnowbotError(f"transition matrices of {tm.shape[1]} states: the phone loop needs 3",
@@ -183,17 +185,19 @@ def read_senone_scores(path: str | os.PathLike, n_senones: int) -> np.ndarray:
             writes those without ``compallsen``).
     """
     p = Path(path)
-    data = p.read_bytes()
+    try:
+        data = p.read_bytes()
+    except OSError as e:
+        raise KnowbotError(f"cannot read the senone scores: {e.strerror}", path=str(p)) from None
     values, pos, order = _s3_header(data, p)
-    if int(values.get("n_sen", -1)) != n_senones:
+    if values.get("n_sen") != str(n_senones):
         raise KnowbotError(f"senone scores of a model with {values.get('n_sen')} senones, not {n_senones}",
                            path=str(p))
     row = 1 + n_senones
-    body = np.frombuffer(data, order + "i2", (len(data) - pos) // 2, pos)
-    if len(body) % row:
-        raise KnowbotError("senone scores that are not whole frames of every senone (was compallsen off?)",
-                           path=str(p))
-    frames = body.reshape(-1, row)
+    if (len(data) - pos) % (2 * row):
+        raise KnowbotError("senone scores that are not whole frames of every senone: the file is cut short, "
+                           "or pocketsphinx wrote only the active senones (compallsen off)", path=str(p))
+    frames = np.frombuffer(data, order + "i2", (len(data) - pos) // 2, pos).reshape(-1, row)
     if len(frames) and not (frames[:, 0] == n_senones).all():
         raise KnowbotError("senone scores with only the active senones (compallsen off)", path=str(p))
     return np.ascontiguousarray(frames[:, 1:]).astype(np.int16, copy=False)
@@ -213,7 +217,9 @@ class SharedPhoneLoop:
     def __init__(self, config: Any, logmath: Any) -> None:
         from knowbot._core import speech as core
 
-        hmm = Path(config["hmm"])
+        if not config["hmm"] and not (config["mdef"] and config["tmat"]):
+            raise KnowbotError("the decoder names no acoustic model (hmm) for the phone loop", field="hmm")
+        hmm = Path(config["hmm"] or ".")
         mdef = Path(config["mdef"] or hmm / "mdef")
         tmat = Path(config["tmat"] or hmm / "transition_matrices")
         self.phones = read_model_phones(mdef, tmat)

@@ -920,8 +920,8 @@ class Recognizer:
         phone_loop: also decode each utterance with an unconstrained phone loop and measure the
             grammar's words against it (default). ``True`` (or ``"scores"``): the loop runs on the senone
             scores the grammar pass computed (:mod:`knowbot.language.phone_loop`: pocketsphinx's allphone
-            search in the C++ core, the same path and scores as pocketsphinx's own loop but for the first
-            few frames, at a hundredth of its cost); ``"pocketsphinx"``: pocketsphinx's allphone search on
+            search in the C++ core: the same path and scores as pocketsphinx's own loop, without scoring
+            the audio again); ``"pocketsphinx"``: pocketsphinx's allphone search on
             a decoder of its own, which scores the audio again (as with ``loop_downsampling`` above 1, or
             ``compallsen`` off). ``False``: no loop; the scores are relative to each frame's best senone
             only, as good on clean development sentences, but
@@ -1049,7 +1049,10 @@ class Recognizer:
         self._shared_loop = None
         self._senones: np.ndarray | None = None
         if shared:
-            self._senone_dir = tempfile.mkdtemp(prefix="knowbot-senones-", dir=_senone_parent(self.max_seconds))
+            parent = _senone_parent(self.max_seconds)
+            _remove_orphans(parent)
+            self._senone_dir = tempfile.mkdtemp(prefix=f"knowbot-senones-{os.getpid()}-", dir=parent)
+            self._owner = os.getpid()
             weakref.finalize(self, shutil.rmtree, self._senone_dir, True)
             settings["senlogdir"] = self._senone_dir
         try:
@@ -1365,6 +1368,7 @@ class Recognizer:
             self._decoder.activate_search(self._active)
         if self._shared_loop is not None:
             phone_segs = self._shared_loop.decode(self._senones)
+            self._senones = None
         elif self._loop is not None:
             phone_segs = self._decode(x, PHONE_LOOP)[2]
         else:
@@ -1386,7 +1390,7 @@ class Recognizer:
         d.reinit_feat()
         shared = self._senone_dir is not None and d is self._decoder
         if shared:
-            os.makedirs(self._senone_dir, exist_ok=True)  # a temporary-file cleaner may have removed it
+            self._check_senone_room(len(x))
         try:
             d.start_utt()
             d.process_raw(x.tobytes(), False, True)
@@ -1404,6 +1408,19 @@ class Recognizer:
         segs = [(s.word, s.start_frame, s.end_frame, lm.log(s.ascore) if s.ascore > 0 else -(2 ** 31))
                 for s in d.seg()]
         return (h.hypstr, float(score)), nfr, segs
+
+    def _check_senone_room(self, samples: int) -> None:
+        """Before the grammar pass: its senone file must fit (pocketsphinx does not survive a failed write)
+        and be this process's own (a forked copy would share the directory and the file names)."""
+        if os.getpid() != self._owner:
+            raise KnowbotError("this recogniser was made in another process (before a fork): make one in each "
+                               "process", field="recognizer")
+        os.makedirs(self._senone_dir, mode=0o700, exist_ok=True)  # a temporary-file cleaner may have removed it
+        need = (samples // (SAMPLE_RATE // self._frate) + 16) * 2 * (self._shared_loop.phones.n_senones + 1) + 4096
+        st = os.statvfs(self._senone_dir)
+        if st.f_bavail * st.f_frsize < need:
+            raise KnowbotError(f"no room for this utterance's senone scores ({need // 1024} kB): free some space, "
+                               "or use phone_loop='pocketsphinx'", path=self._senone_dir)
 
     def _read_senones(self) -> np.ndarray:
         """The senone scores the grammar pass just wrote (one file per utterance; removed once read)."""
@@ -1432,6 +1449,26 @@ class Recognizer:
         ``ADAPTED_NOISY_MARGIN_*``)."""
         z = (self.margin(scores, self.margin_weights) - self.margin_offset) / MARGIN_SCALE
         return 1.0 / (1.0 + math.exp(-max(-50.0, min(50.0, z))))
+
+
+def _remove_orphans(parent: str | None) -> None:
+    """Removes the senone directories of recognisers whose process is gone (killed before its
+    finaliser ran): they are named ``knowbot-senones-PID-...``."""
+    where = Path(parent or tempfile.gettempdir())
+    try:
+        dirs = list(where.glob("knowbot-senones-*-*"))
+    except OSError:
+        return
+    for d in dirs:
+        pid = d.name.split("-")[2]
+        if not pid.isdigit() or int(pid) == os.getpid():
+            continue
+        try:
+            os.kill(int(pid), 0)
+        except ProcessLookupError:
+            shutil.rmtree(d, ignore_errors=True)
+        except OSError:  # alive, someone else's
+            pass
 
 
 def _senone_parent(max_seconds: float) -> str | None:

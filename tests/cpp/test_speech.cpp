@@ -30,7 +30,7 @@ bool throws(F f) {
 }
 
 // Three phones (0 = silence, 1 = "a", 2 = "b"), senones 3p..3p+2, each state staying or moving on with
-// probability 1/2: a stay costs and a move costs -logmath_log(0.5) >> 10 = 6931 >> 10 = 6.
+// probability 1/2: a stay and a move each cost -logmath_log(0.5) >> 10 = 6931 >> 10 = 6.
 std::vector<std::array<int, 3>> senones() { return {{{0, 1, 2}}, {{3, 4, 5}}, {{6, 7, 8}}}; }
 std::vector<std::array<float, 12>> transitions() {
   std::array<float, 12> t = {0.5f, 0.5f, 0, 0, 0, 0.5f, 0.5f, 0, 0, 0, 0.5f, 0.5f};
@@ -52,11 +52,14 @@ void testCosts() {
   CHECK(loop.transitionCosts(1)[0] == 6);
   CHECK(loop.transitionCosts(1)[1] == 6);
   CHECK(loop.transitionCosts(1)[2] == 255);  // no skip
-  // pip 1 costs nothing; pip 0.5 with language weight 6.5: (int)(-6931 * 6.5) >> 10 = -45052 >> 10 = -44
+  // pip 1 costs nothing; pip 0.5 with language weight 6.5, which pocketsphinx's allphone search keeps as
+  // the integer 6: (-6931 * 6) >> 10 = -41586 >> 10 = -41
   CHECK(loop.insertionPenalty() == 0);
   PhoneLoopSettings s;
   s.insertion = 0.5;
-  CHECK(PhoneLoop(senones(), transitions(), 0, 9, s).insertionPenalty() == -44);
+  CHECK(PhoneLoop(senones(), transitions(), 0, 9, s).insertionPenalty() == -41);
+  s.languageWeight = 7.9;  // 7: (-6931 * 7) >> 10 = -48517 >> 10 = -48
+  CHECK(PhoneLoop(senones(), transitions(), 0, 9, s).insertionPenalty() == -48);
   // beam 1e-60: log(1e-60) / log(1.0001) = -1381620.x -> >> 10 = -1350
   s.beam = 1e-60;
   CHECK(PhoneLoop(senones(), transitions(), 0, 9, s).beam() == -1350);
@@ -83,16 +86,16 @@ void testPath() {
     CHECK(segs[2].phone == 2 && segs[2].start == 9 && segs[2].end == 14);
     CHECK(segs[3].phone == 0 && segs[3].start == 15 && segs[3].end == 18);
     // every frame on a zero-cost senone: only transitions. A phone of n frames makes n transitions of
-    // cost 7 (n - 3 stays, 2 moves between its states, 1 exit)
+    // cost 6 (n - 3 stays, 2 moves between its states, 1 exit)
     CHECK(segs[1].score == -5 * 6);
     CHECK(segs[2].score == -6 * 6);
     // pocketsphinx's quirk, kept: the first segment (its predecessor is the root) does not subtract a
     // predecessor's score but does take off the insertion penalty it never paid
-    CHECK(segs[0].score == -4 * 6 + 44);
+    CHECK(segs[0].score == -4 * 6 + 41);
     // the total: the acoustic scores plus the insertion penalty of the three phones entered after the first
     int sum = 0;
     for (const auto& g : segs) sum += g.score;
-    CHECK(best == sum - 44 - 3 * 44);
+    CHECK(best == sum - 41 - 3 * 41);
   }
   // the scores are renormalised to the active phones' best senone: adding a constant to a frame's
   // scores changes nothing
@@ -114,11 +117,11 @@ void testInsertionPenalty() {
     for (int j = 0; j < 3; ++j) sc[f * 9 + 6 + j] = 10;
   PhoneLoopSettings cheap, dear;
   cheap.insertion = 1.0;
-  dear.insertion = 1e-3;  // (int)(-69081 * 6.5) >> 10 = -439
+  dear.insertion = 1e-3;  // (-69081 * 6) >> 10 = -405
   auto a = PhoneLoop(senones(), transitions(), 0, 9, cheap).decode(sc.data(), 15);
   auto b = PhoneLoop(senones(), transitions(), 0, 9, dear).decode(sc.data(), 15);
   CHECK(a.size() == 5);  // sil b a b sil
-  // dear: no "a", and not even the closing silence (staying in "b" costs 3 x 100, a phone 439)
+  // dear: no "a", and not even the closing silence (staying in "b" costs 3 x 100, a phone 405)
   CHECK(b.size() == 2);
   if (b.size() == 2) CHECK(b[1].phone == 2 && b[1].start == 3 && b[1].end == 14);
 }

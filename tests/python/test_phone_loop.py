@@ -94,6 +94,19 @@ def test_senone_score_files_are_read_and_checked(tmp_path):
         read_senone_scores(_senone_file(tmp_path / "c.sen", 4, [[1, 1, 0]], n_active=2), 4)
     with pytest.raises(KnowbotError, match="compallsen"):
         read_senone_scores(_senone_file(tmp_path / "d.sen", 4, [[0, 5, 7, 9]], n_active=3), 4)
+    # cut short (a disk that filled up), an odd byte, a header without the count, no file
+    whole = f.read_bytes()
+    (tmp_path / "short.sen").write_bytes(whole[:-3])
+    with pytest.raises(KnowbotError, match="cut short"):
+        read_senone_scores(tmp_path / "short.sen", 4)
+    (tmp_path / "odd.sen").write_bytes(whole + b"x")
+    with pytest.raises(KnowbotError, match="cut short"):
+        read_senone_scores(tmp_path / "odd.sen", 4)
+    (tmp_path / "nohead.sen").write_bytes(whole.replace(b"n_sen 4", b"n_sen x"))
+    with pytest.raises(KnowbotError, match="x senones, not 4"):
+        read_senone_scores(tmp_path / "nohead.sen", 4)
+    with pytest.raises(KnowbotError, match="cannot read"):
+        read_senone_scores(tmp_path / "missing.sen", 4)
 
 
 @pytest.mark.skipif(not espeak_available(), reason="espeak-ng is not installed (apt-get install espeak-ng)")
@@ -101,23 +114,15 @@ def test_the_loop_on_shared_scores_is_pocketsphinxs_loop():
     shared = Recognizer({"nav": NAV})
     own = Recognizer({"nav": NAV}, phone_loop="pocketsphinx")
     assert (shared.loop_source, own.loop_source) == ("scores", "pocketsphinx")
-    same_path = 0
     for text in SENTENCES:
         x = prepare_audio(synthesize(text), shared.noise_floor, shared.margin_seconds)[0]
         shared._decode(x, "nav")
         mine = shared._shared_loop.decode(shared._senones)
         ref = own._decode(x, PHONE_LOOP)[2]
-        assert mine and ref
+        assert len(mine) > 3
         assert not list(Path(shared._senone_dir).iterdir())  # each utterance's file is read and removed
-        # pocketsphinx's loop scores only the silence phone in the first frames, so the first segment
-        # (the leading silence) may differ a little; from the first phone of speech on they agree
-        if [s[:3] for s in mine] == [s[:3] for s in ref]:
-            same_path += 1
-            assert mine[1:] == ref[1:], text
-            assert abs(mine[0][3] - ref[0][3]) <= 8, text
-        else:
-            assert mine[0][0] == ref[0][0] == "SIL" and abs(mine[0][2] - ref[0][2]) <= 2, text
-    assert same_path >= len(SENTENCES) - 1
+        # every phone, its frames and its score
+        assert mine == ref, text
     # and the recognitions agree
     for text in SENTENCES:
         a, b = shared.recognize(synthesize(text)), own.recognize(synthesize(text))
@@ -168,3 +173,48 @@ def test_the_senone_files_go_to_the_ram_disk_only_when_it_has_room(monkeypatch):
     monkeypatch.setattr(os, "statvfs", lambda p: Big())
     if os.path.isdir("/dev/shm") and os.access("/dev/shm", os.W_OK):
         assert speech._senone_parent(60.0) == "/dev/shm"
+
+
+@pytest.mark.skipif(not espeak_available(), reason="espeak-ng is not installed (apt-get install espeak-ng)")
+def test_no_room_for_the_scores_is_an_error_not_a_crash(monkeypatch):
+    import os
+
+    rec = Recognizer({"nav": NAV})
+
+    class Full:
+        f_bavail, f_frsize = 10, 4096
+
+    monkeypatch.setattr(os, "statvfs", lambda p: Full())
+    with pytest.raises(KnowbotError, match="no room for this utterance's senone scores") as e:
+        rec.recognize(synthesize("go to the kitchen"))
+    assert rec._senone_dir in str(e.value)
+
+
+@pytest.mark.skipif(not espeak_available(), reason="espeak-ng is not installed (apt-get install espeak-ng)")
+def test_a_forked_copy_is_refused():
+    rec = Recognizer({"nav": NAV})
+    rec._owner = -1   # as in a child process: another pid than the one that made it
+    with pytest.raises(KnowbotError, match="another process"):
+        rec.recognize(synthesize("go to the kitchen"))
+
+
+def test_the_directories_of_dead_processes_are_removed():
+    import os
+
+    from knowbot.language import speech
+
+    parent = speech._senone_parent(60.0)
+    base = Path(parent) if parent else Path(__import__("tempfile").gettempdir())
+    dead = base / "knowbot-senones-4194999-test"      # above Linux's largest pid
+    alive = base / f"knowbot-senones-{os.getppid()}-test"
+    for d in (dead, alive):
+        d.mkdir(exist_ok=True)
+        (d / "000000001.sen").write_bytes(b"s3\n")
+    try:
+        Recognizer({"nav": NAV})
+        assert not dead.exists() and alive.exists()
+    finally:
+        import shutil
+
+        for d in (dead, alive):
+            shutil.rmtree(d, ignore_errors=True)
