@@ -725,8 +725,10 @@ MARGIN_SCALE = 3.0
 # 1.2 % on the command grammar's. With 4 % the tool chose words 0.25 alone, offset -12.2: 100.0 % / 3.8 %
 # and 96.7 % / 3.5 % on dev, but 5.0 % of the rejection experiment's in-grammar utterances rejected (and
 # the noisy margin chosen so, 7.5 % at 10 dB, over the target): on 80 dev commands 4 % is three, and the
-# edge of the quantile moved on held-out ones. (With the loop on every other frame, on a decoder of its
-# own, it had chosen absorbed -200, words 0.25, offset -13.7: 94.0 % / 3.8 % and 88.3 % / 0.0 %.)
+# edge of the quantile moved on held-out ones (measured before the loop's insertion penalty was made
+# pocketsphinx's exactly; with it the tool chooses the same margins with --max-false 0.02). With the loop
+# on every other frame, on a decoder of its own, it had chosen absorbed -200, words 0.25, offset -13.7:
+# 94.0 % / 3.8 % and 88.3 % / 0.0 %.
 ADAPTED_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": 0.0, "words": 0.25,
                                             "worst": 0.0}
 ADAPTED_MARGIN_OFFSET = -36.5
