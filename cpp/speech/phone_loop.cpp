@@ -180,6 +180,9 @@ std::vector<PhoneSegment> PhoneLoop::decode(const int16_t* scores, int frames, i
   for (int f = 0; f < frames; ++f) {
     const int16_t* row = scores + static_cast<size_t>(f) * nSenones_;
     // the active phones' senones only: pocketsphinx scores those and normalises them to their best
+    // (its active list bridges gaps of more than 255 between senone ids with extra senones, which would
+    // join the best too; context-independent senones are numbered first, 0..3 x phones - 1, so for
+    // models of up to 85 phones there is no such gap)
     int norm = INT_MAX;
     for (int p = 0; p < n; ++p)
       if (hmm[p].frame == f)
