@@ -4,7 +4,7 @@ SHELL := /bin/bash
 
 APT_PACKAGES := build-essential cmake libpcl-dev libompl-dev libopencv-dev libeigen3-dev \
                 swi-prolog-nox graphviz espeak-ng sox python3-venv python3-dev \
-                sphinxtrain sphinxbase-utils pocketsphinx
+                sphinxtrain sphinxbase-utils pocketsphinx patch
 PYTHON ?= python3
 VENV   := .venv
 PY     := $(VENV)/bin/python
@@ -34,12 +34,17 @@ deps:
 $(PY):
 	$(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install -q --upgrade pip
-	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy scikit-learn pyswip pocketsphinx pytest hypothesis
+	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy scikit-learn pyswip pytest hypothesis
 
-venv: deps $(PY)
+# pocketsphinx: built from its PyPI source with knowbot's patch (third_party/pocketsphinx/README.md).
+$(VENV)/.pocketsphinx: third_party/pocketsphinx/build.sh third_party/pocketsphinx/fsg-history-touched.patch | $(PY)
+	bash third_party/pocketsphinx/build.sh $(PY)
+	@touch $@
+
+venv: deps $(PY) $(VENV)/.pocketsphinx
 
 # The build: an editable install (Python files come from the tree; the extension from build/py).
-$(VENV)/.built: $(SOURCES) | $(PY)
+$(VENV)/.built: $(SOURCES) | $(PY) $(VENV)/.pocketsphinx
 	$(PY) -m pip install -q --no-build-isolation -e .
 	@touch $@
 
@@ -67,6 +72,7 @@ bench: build
 	$(PIN) $(PY) bench/bench_kb.py --out bench/results/kb.json
 	$(PIN) $(PY) bench/bench_language.py --out bench/results/language.json
 	$(PIN) $(PY) bench/bench_speech.py --out bench/results/speech.json
+	$(PIN) $(PY) bench/bench_pocketsphinx_patch.py --out bench/results/pocketsphinx_patch.json
 	$(PIN) $(PY) bench/bench_pnp.py --out bench/results/pnp.json
 	$(PIN) $(PY) bench/bench_perception.py --out bench/results/perception.json
 	$(PIN) $(PY) bench/bench_profile.py --out bench/results/profile.json
