@@ -36,8 +36,8 @@ $(PY):
 	$(PY) -m pip install -q --upgrade pip
 	$(PY) -m pip install -q "scikit-build-core>=0.9" "pybind11>=2.11" ninja cmake numpy PyYAML Pillow scipy scikit-learn pyswip pytest hypothesis
 
-# pocketsphinx: built from its PyPI source with knowbot's patch (third_party/pocketsphinx/README.md).
-$(VENV)/.pocketsphinx: third_party/pocketsphinx/build.sh third_party/pocketsphinx/fsg-history-touched.patch | $(PY)
+# pocketsphinx: built from its PyPI source with knowbot's patches (third_party/pocketsphinx/README.md).
+$(VENV)/.pocketsphinx: $(wildcard third_party/pocketsphinx/*) | $(PY)
 	bash third_party/pocketsphinx/build.sh $(PY)
 	@touch $@
 
