@@ -7,7 +7,9 @@ comparison) and espeak-ng synthesis speed. Writes bench/results/speech.json.
 Run it on one core (``make bench`` pins it with taskset). The grammar is the sample grammar of the
 rejection experiment; a few corpus commands are also timed on the language package's grammars
 (``recognition_corpus_grammar``: table-3.5's, the corpus's names; ``recognition_command_grammar``: the
-whole taxonomy's names), with pocketsphinx's model and with one adapted to the voice (``*_adapted``).
+whole taxonomy's names), with pocketsphinx's model and with one adapted to the voice (``*_adapted``),
+and the command grammar on its minimal network against pocketsphinx's own conversion of the JSGF
+(``recognition_command_grammar_networks``).
 """
 from __future__ import annotations
 
@@ -26,6 +28,31 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 from knowbot.experiments.speech import PAD_SECONDS, command_grammar, load_sentences  # noqa: E402
 from knowbot.language.fsg import compile_jsgf  # noqa: E402
 from knowbot.language.speech import MARGIN_SCALE, Recognizer, espeak_available, synthesize  # noqa: E402
+
+
+def networks(grammar: str, texts: list[str], pad: np.ndarray, repeats: int) -> dict:
+    """The command grammar searched on its minimal network (the default) and on pocketsphinx's own
+    conversion of the JSGF (``network="pocketsphinx"``), interleaved on the same commands."""
+    recs = {net: Recognizer({"commands": grammar}, network=net) for net in ("minimal", "pocketsphinx")}
+    cpu = dict.fromkeys(recs, 0.0)
+    seconds, same = 0.0, 0
+    for t in texts:
+        x = np.concatenate([pad, synthesize(t), pad])
+        heard = {}
+        for _ in range(repeats):
+            for net, rec in recs.items():
+                c0 = time.process_time()
+                r = rec.recognize(x)
+                cpu[net] += time.process_time() - c0
+                heard[net] = r.text
+            seconds += r.seconds
+        same += heard["minimal"] == heard["pocketsphinx"]
+    return {"note": "the command grammar's commands, pocketsphinx's model, the two networks interleaved",
+            "utterances": len(texts), "repeats": repeats, "audio_seconds": round(seconds, 2),
+            "real_time_factor_cpu_minimal": round(cpu["minimal"] / seconds, 4),
+            "real_time_factor_cpu_pocketsphinx": round(cpu["pocketsphinx"] / seconds, 4),
+            "x_slower": round(cpu["pocketsphinx"] / cpu["minimal"], 2),
+            "same_text": f"{same} of {len(texts)} utterances"}
 
 
 def main() -> int:
@@ -163,6 +190,12 @@ def main() -> int:
                         "exactly_right": right}
                     print(f"{key} ({mname}): {c2 / s2:.3f} x real time on {len(cmds)} corpus commands, "
                           f"{right} exactly right")
+            # cmds: the command grammar's commands (its loop ran last)
+            doc["recognition_command_grammar_networks"] = networks(big, cmds, pad, args.repeats)
+            n = doc["recognition_command_grammar_networks"]
+            print(f"command_grammar, pocketsphinx's network: {n['real_time_factor_cpu_pocketsphinx']:.3f} x real time "
+                  f"against {n['real_time_factor_cpu_minimal']:.3f} on the minimal one ({n['x_slower']:.2f} x), "
+                  f"the same text on {n['same_text']}")
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=2) + "\n")
     print(f"recognition: {cpu:.2f} s CPU for {seconds:.1f} s of audio = {cpu / seconds:.3f} x real time "

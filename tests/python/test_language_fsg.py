@@ -1,9 +1,8 @@
 """The JSGF -> minimal word automaton compiler (knowbot.language.fsg): the same language as
-pocketsphinx's own conversion, far fewer transitions, and a faster search on the command grammar."""
+pocketsphinx's own conversion, far fewer transitions (the search's speed on each: bench/bench_speech.py)."""
 from __future__ import annotations
 
 import random
-import time
 
 import numpy as np
 import pytest
@@ -237,18 +236,16 @@ def test_recognizer_network_setting():
 
 
 @pytest.mark.skipif(not espeak_available(), reason="espeak-ng is not installed: the test synthesises speech")
-def test_minimal_network_is_faster_on_the_command_grammar():
+def test_both_networks_hear_a_command_on_the_command_grammar():
+    """The minimal network and pocketsphinx's own conversion search the same language: both hear the
+    command. Which is faster is measured by bench/bench_speech.py (``recognition_command_grammar_networks``),
+    not here."""
     big = command_grammar()
     x = synthesize("find the fire extinguisher near the emergency door")
     x = np.concatenate([np.zeros(4000, np.int16), x, np.zeros(4000, np.int16)])
-    cpu, text = {}, {}
     for net in ("minimal", "pocketsphinx"):
-        r = Recognizer({"c": big}, network=net)
-        c0 = time.process_time()
-        out = r.recognize(x)
-        cpu[net], text[net] = time.process_time() - c0, out.text
-    assert text["minimal"] == "find the fire extinguisher near the emergency door"
-    assert cpu["minimal"] * 2 < cpu["pocketsphinx"], cpu  # measured: about 4 x faster
+        out = Recognizer({"c": big}, network=net).recognize(x)
+        assert (out.text, out.rejected) == ("find the fire extinguisher near the emergency door", False), net
 
 
 def test_corpus_commands_are_in_the_speech_grammar():
