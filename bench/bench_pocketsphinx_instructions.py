@@ -66,6 +66,8 @@ def count(name: str, where: str, tmp: Path) -> dict:
     doc = json.loads(p.stdout.strip().splitlines()[-1])
     a = subprocess.run(["callgrind_annotate", str(out)], capture_output=True, text=True, check=True).stdout
     total = re.search(r"^([\d,]+) \(100\.0%\)\s+PROGRAM TOTALS", a, re.M)
+    if total is None:
+        raise SystemExit(f"bench_pocketsphinx_instructions: {name}: no PROGRAM TOTALS in callgrind_annotate's output")
     rows = re.findall(r"^\s*([\d,]+) \(\s*([\d.]+)%\)\s+\S*?:(\w+) ", a, re.M)
     doc["instructions"] = int(total.group(1).replace(",", ""))
     doc["top"] = {f: float(pct) for _, pct, f in rows[:8]}
