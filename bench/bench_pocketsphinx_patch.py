@@ -8,7 +8,9 @@ the PyPI wheel of the same version, which this script downloads and installs in 
 (``--plain DIR``: a ``pip install --target`` of it made before). Both recognise the same utterances in
 separate processes, taken alternately ``--rounds`` times: the sample grammar's in- and out-of-grammar
 test sentences and corpus commands on the command grammar, said by both voices, clean and with 10 dB
-of white noise. The outcomes must be equal (text, rejection, confidence, every score behind the margin,
+of white noise. With ptm-avx2.patch (build knowbot.4 on) on an AVX2 processor, the installed build also
+runs with ``POCKETSPHINX_PTM_SCALAR`` (``scalar``: the search's patches without the AVX2 evaluation), so
+each patch's share is measured in the same rounds. The outcomes must be equal (text, rejection, confidence, every score behind the margin,
 the words and their times); the exit status is 1 when they are not. Run it on one core (``make bench``
 pins it with taskset): the speeds are CPU time per second of audio, and their ratio is taken within
 each round.
@@ -79,13 +81,18 @@ def plain_wheel(version: str, where: Path) -> Path:
     return target
 
 
-def run(plain: Path | None) -> dict:
-    env = dict(os.environ)
+def run(plain: Path | None, scalar: bool = False) -> dict:
+    """One worker's outcomes: on the wheel in ``plain``, or on the installed build (``scalar``: with
+    ``POCKETSPHINX_PTM_SCALAR``, so that ptm-avx2.patch's evaluation is off and only the search's patches act)."""
+    env = {k: v for k, v in os.environ.items() if k != "POCKETSPHINX_PTM_SCALAR"}
+    if scalar:
+        env["POCKETSPHINX_PTM_SCALAR"] = "1"
     if plain is not None:
         env["PYTHONPATH"] = str(plain) + (os.pathsep + env["PYTHONPATH"] if env.get("PYTHONPATH") else "")
     p = subprocess.run([sys.executable, __file__, "--worker"], env=env, capture_output=True, text=True)
     if p.returncode != 0:
-        raise SystemExit(f"bench_pocketsphinx_patch: the worker failed ({'plain' if plain else 'installed'}):\n"
+        raise SystemExit(f"bench_pocketsphinx_patch: the worker failed ({'plain' if plain else 'installed'}"
+                         f"{', scalar' if scalar else ''}):\n"
                          + p.stderr[-2000:])
     return json.loads(p.stdout.strip().splitlines()[-1])
 
@@ -121,12 +128,17 @@ def main() -> int:
                 print(f"bench_pocketsphinx_patch: skipped: could not install the PyPI wheel of pocketsphinx "
                       f"{version}", file=sys.stderr)
                 return 0
-        runs: dict[str, list[dict]] = {"plain": [], "patched": []}
+        # the build with ptm-avx2.patch (knowbot.4 on) on an AVX2 processor also runs with the patch's
+        # evaluation off: the search's patches alone
+        avx2 = int(installed.split("+knowbot.")[1]) >= 4 and "avx2" in Path("/proc/cpuinfo").read_text()
+        variants = [("plain", plain, False)] + ([("scalar", None, True)] if avx2 else []) + [("patched", None, False)]
+        runs: dict[str, list[dict]] = {name: [] for name, _, _ in variants}
         for k in range(args.rounds):
-            for name, path in (("plain", plain), ("patched", None)):
-                runs[name].append(run(path))
+            for name, path, scalar in variants:
+                runs[name].append(run(path, scalar))
                 print(f"round {k + 1}/{args.rounds}: {name} ({runs[name][-1]['pocketsphinx']}) done", file=sys.stderr)
-    doc: dict = {"benchmark": "pocketsphinx: knowbot's patched build against the PyPI wheel",
+    doc: dict = {"benchmark": "pocketsphinx: knowbot's patched build against the PyPI wheel (and, where "
+                              "ptm-avx2.patch applies, against itself with its AVX2 evaluation off: scalar)",
                  "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
                              "cpus": os.cpu_count(),
                              "affinity": len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None,
@@ -145,13 +157,20 @@ def main() -> int:
             "utterances": runs["plain"][0]["grammars"][key]["utterances"],
             "audio_seconds": round(runs["plain"][0]["grammars"][key]["audio_seconds"], 2),
             "same_outcomes": same,
-            "real_time_factor_cpu_plain": [round(v, 4) for v in rtf["plain"]],
-            "real_time_factor_cpu_patched": [round(v, 4) for v in rtf["patched"]],
+            **{f"real_time_factor_cpu_{name}": [round(v, 4) for v in rtf[name]] for name in runs},
             "x_faster_median": round(statistics.median(ratio), 3)}
-        print(f"{key} grammar: plain {statistics.median(rtf['plain']):.3f}, patched "
-              f"{statistics.median(rtf['patched']):.3f} x real time (median of {args.rounds}; "
-              f"{statistics.median(ratio):.2f} x faster), outcomes {'equal' if same else 'DIFFERENT'} on "
-              f"{doc['grammars'][key]['utterances']} utterances")
+        line = (f"{key} grammar: plain {statistics.median(rtf['plain']):.3f}, patched "
+                f"{statistics.median(rtf['patched']):.3f} x real time (median of {args.rounds}; "
+                f"{statistics.median(ratio):.2f} x faster)")
+        if "scalar" in rtf:
+            search = statistics.median(a / b for a, b in zip(rtf["plain"], rtf["scalar"]))
+            simd = statistics.median(a / b for a, b in zip(rtf["scalar"], rtf["patched"]))
+            doc["grammars"][key]["x_faster_median_search_patches"] = round(search, 3)
+            doc["grammars"][key]["x_faster_median_avx2"] = round(simd, 3)
+            line += (f"; the search's patches alone {statistics.median(rtf['scalar']):.3f} ({search:.2f} x), "
+                     f"AVX2 on them {simd:.2f} x")
+        print(line + f", outcomes {'equal' if same else 'DIFFERENT'} on {doc['grammars'][key]['utterances']} "
+              "utterances")
     Path(args.out).parent.mkdir(parents=True, exist_ok=True)
     Path(args.out).write_text(json.dumps(doc, indent=2) + "\n")
     print(f"-> {args.out}")
