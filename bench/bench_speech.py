@@ -14,6 +14,7 @@ and the command grammar on its minimal network against pocketsphinx's own conver
 from __future__ import annotations
 
 import argparse
+import importlib.metadata
 import json
 import os
 import platform
@@ -113,6 +114,9 @@ def main() -> int:
         "machine": {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
                     "cpus": os.cpu_count(), "affinity": sorted(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else None,
                     "python": platform.python_version()},
+        # knowbot's build of it (third_party/pocketsphinx) or the PyPI wheel; the AVX2 evaluation off or on
+        "pocketsphinx": {"version": importlib.metadata.version("pocketsphinx"),
+                         "ptm_scalar": bool(os.environ.get("POCKETSPHINX_PTM_SCALAR", "") not in ("", "0"))},
         "parameters": {"grammar": source, "grammar_bytes": len(jsgf), "utterances": len(audio),
                        "repeats": args.repeats, "padding_seconds": PAD_SECONDS, "voice": "en-us"},
         "recognizer_setup_seconds": round(setup, 3),
