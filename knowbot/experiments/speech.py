@@ -203,8 +203,8 @@ twice as long (3.5 min for six copies, on a slow machine)."""
 
 
 def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
-                          noise_db: float | None = None, *,
-                          copies: int = NOISE_COPIES) -> Iterator[tuple[np.ndarray, str]]:
+                          noise_db: float | None = None, *, copies: int = NOISE_COPIES,
+                          seed: int = ENROLL_NOISE_SEED) -> Iterator[tuple[np.ndarray, str]]:
     """A synthetic speaker reading the enrollment prompts (:func:`knowbot.language.adapt.enrollment_prompts`
     by default, none of them a corpus command or a rejection sentence): (samples, text) pairs, each
     prompt spoken by espeak-ng's ``voice`` and padded as every test utterance is; with ``noise_db``
@@ -221,7 +221,7 @@ def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
         yield x, t
         if noise_db is not None:
             for k in range(copies):
-                yield add_noise(x, float(noise_db), seed=ENROLL_NOISE_SEED + i + stride * k), t
+                yield add_noise(x, float(noise_db), seed=seed + i + stride * k), t
 
 
 def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,
@@ -238,6 +238,68 @@ def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = 
         passes = NOISE_PASSES if noise_db is not None else 1
     adapt(list(enrollment_recordings(voice, prompts, noise_db, copies=copies)), out_dir, voice=voice,
           overwrite=True, passes=passes, noise_db=noise_db, accent=voice, progress=progress)
+    return Path(out_dir)
+
+
+SI_ACCENTS = ("en-029", "en-gb-scotland", "en-gb-x-gbclan", "en-gb-x-gbcwmd", "en-gb-x-rp", "en-us-nyc")
+"""espeak-ng's English accents other than the test voices' (en-us, en-gb): the speakers of the
+speaker-independent model (:func:`speaker_independent_model`)."""
+
+SI_VARIANTS = ("m2", "f2", "m4", "f4", "m6", "f1", "m3", "f5", "m7", "f3", "m5")
+"""espeak-ng voice variants (pitch, formants) the speaker-independent model's speakers take, never the
+default one the test voices speak with: accent k takes variants k, k+6, ... (mod the list) up to
+:data:`SI_VOICES_PER_ACCENT`."""
+
+SI_VOICES_PER_ACCENT = 3
+
+SI_NOISE_COPIES = 1
+"""Noisy copies of each reading for the speaker-independent model adapted for noise (many speakers
+already give it 18 readings of each prompt)."""
+
+SI_NOISE_SEED = 8_880_000
+"""Seeds the speaker-independent enrollment's noise (speaker k: this + 100,000 k)."""
+
+
+def speaker_independent_voices(exclude: Sequence[str] = (), per_accent: int = SI_VOICES_PER_ACCENT) -> list[str]:
+    """The synthetic speakers of the speaker-independent model: each accent of :data:`SI_ACCENTS` but
+    ``exclude`` with ``per_accent`` variants (``en-029+m2``...); none is a test voice (the test voices
+    speak with espeak-ng's default variant, in accents not among these)."""
+    accents = [a for a in SI_ACCENTS if a not in exclude]
+    if not accents:
+        raise KnowbotError("no accent left for the speaker-independent model", field="exclude")
+    if not 1 <= per_accent <= len(SI_VARIANTS):
+        raise KnowbotError(f"per_accent must be 1..{len(SI_VARIANTS)}, not {per_accent!r}", field="per_accent")
+    return [f"{a}+{SI_VARIANTS[(k + j * len(SI_ACCENTS)) % len(SI_VARIANTS)]}"
+            for k, a in enumerate(SI_ACCENTS) if a in accents for j in range(per_accent)]
+
+
+def speaker_independent_recordings(voices: Sequence[str], noise_db: float | None = None, *,
+                                   copies: int = SI_NOISE_COPIES, prompts: Sequence[str] | None = None
+                                   ) -> Iterator[tuple[np.ndarray, str, str]]:
+    """Each of ``voices`` reading the enrollment prompts (:func:`enrollment_recordings`, with its own
+    noise seeds): (samples, text, accent) triples, the accent the voice's without its variant."""
+    for k, v in enumerate(voices):
+        for x, t in enrollment_recordings(v, prompts, noise_db, copies=copies, seed=SI_NOISE_SEED + 100_000 * k):
+            yield x, t, v.split("+")[0]
+
+
+def speaker_independent_model(out_dir: str | Path, *, voices: Sequence[str] | None = None,
+                              noise_db: float | None = None, copies: int = SI_NOISE_COPIES,
+                              passes: int | None = None, prompts: Sequence[str] | None = None,
+                              progress: bool | str = True) -> Path:
+    """pocketsphinx's model MAP-adapted to synthetic speech in general, on many espeak-ng speakers that
+    are not the test voices (:func:`speaker_independent_voices`), each reading the enrollment prompts and
+    aligned with its own accent's pronunciations: a model that has never heard the speaker it is tested
+    on, where :func:`enrolled_model` is adapted to that speaker. With ``noise_db`` each reading is also
+    heard with ``copies`` draws of noise, denoised, in ``passes`` passes (:data:`NOISE_PASSES`). The
+    model has no accent of its own: a recogniser is given the user's (``Recognizer(accent=...)``)."""
+    from knowbot.language.adapt import adapt
+
+    if passes is None:
+        passes = NOISE_PASSES if noise_db is not None else 1
+    voices = list(voices) if voices is not None else speaker_independent_voices()
+    adapt(list(speaker_independent_recordings(voices, noise_db, copies=copies, prompts=prompts)), out_dir,
+          overwrite=True, passes=passes, noise_db=noise_db, progress=progress)
     return Path(out_dir)
 
 

@@ -77,7 +77,9 @@ class AdaptedModel:
     words of the recordings were aligned with the accent's pronunciation instead of the dictionary's
     (None: made before the alignment took the accent's, or no accent); ``denoised``, the recordings went
     through :func:`knowbot.language.denoise.denoise` first, and the recogniser denoises what it hears with
-    the model too, with the filter's gain floor ``denoise_floor`` (None: the filter's default)."""
+    the model too, with the filter's gain floor ``denoise_floor`` (None: the filter's default);
+    ``accents``, the recordings' own accents (several speakers: ``(audio, text, accent)`` recordings),
+    each aligned on its pronunciations, in the order first given."""
 
     path: str
     method: str
@@ -93,10 +95,12 @@ class AdaptedModel:
     accent_words: int | None = None
     denoised: bool = False
     denoise_floor: float | None = None
+    accents: tuple[str, ...] = ()
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)
         d["ignored"] = list(self.ignored)
+        d["accents"] = list(self.accents)
         return d
 
 
@@ -270,6 +274,34 @@ def _words(text: str, index: int) -> list[str]:
     return words
 
 
+def _check_accent(accent: Any, field: str) -> None:
+    from knowbot.language.speech import check_voice, pronounce_many
+
+    check_voice(accent, field)
+    try:  # a voice espeak-ng lacks: an error before the long work
+        pronounce_many(["a"], accent)
+    except KnowbotError as e:
+        raise KnowbotError(f"accent {accent!r}: {e.problem}", field=field) from None
+
+
+def _recording_accents(items: list[Any], accent: str | None) -> list[str | None]:
+    """Each recording's accent: ``accent`` for (audio, text) pairs, the third item of (audio, text,
+    accent) triples (all of one kind), each new accent checked before the long work."""
+    shapes = {len(r) if isinstance(r, (tuple, list)) else 0 for r in items}
+    if not shapes <= {2, 3} or len(shapes) != 1:
+        raise KnowbotError("recordings must all be (audio, text) pairs or all (audio, text, accent) triples",
+                           field="recordings")
+    if shapes == {2}:
+        return [accent] * len(items)
+    own = [accent if r[2] is None else r[2] for r in items]
+    seen: set[str | None] = {accent}
+    for i, a in enumerate(own):
+        if a not in seen:
+            _check_accent(a, f"recordings[{i}].accent")
+            seen.add(a)
+    return own
+
+
 def _dictionary(words: set[str], voice: str, extra: dict[str, str],
                 accent: str | None = None) -> tuple[dict[str, str], int]:
     """The training dictionary: each word's phones. A word of the dictionary takes its pronunciation in
@@ -293,6 +325,34 @@ def _dictionary(words: set[str], voice: str, extra: dict[str, str],
     for w in sorted(words - known.keys()):
         known[w] = extra.get(w) or pronounce(w, voice)
     return known, changed
+
+
+def _transcripts(texts: Sequence[list[str]], accents: Sequence[str | None], ids: Sequence[str], voice: str,
+                 words: dict[str, str], accent: str | None) -> tuple[list[str], list[tuple[str, str]], int, int]:
+    """bw's transcript lines and dictionary entries for recordings of ``texts`` (their words) by
+    speakers of ``accents`` (one a recording). The dictionary is :func:`_dictionary`'s with ``accent``; a
+    recording of another accent says a word whose pronunciation in that accent differs on an alternative,
+    ``word(2)``, ``word(3)``..., as SphinxTrain's force-aligned transcripts do. Also returns how many words
+    took an accent's pronunciation (:func:`_dictionary`'s count plus the alternatives) and how many
+    alternatives there are."""
+    from knowbot.language.speech import ARPABET, pronounce_many
+
+    extra = {k.lower(): v for k, v in words.items()}
+    pron, changed = _dictionary(set().union(*texts), voice, extra, accent)
+    variant: dict[tuple[str, str], str] = {}
+    token: dict[str | None, dict[str, str]] = {accent: {}}
+    for a in dict.fromkeys(x for x in accents if x != accent):
+        said = set().union(*(texts[k] for k, x in enumerate(accents) if x == a))
+        token[a] = {}
+        for w, p in pronounce_many(sorted(said - extra.keys()), a).items():
+            if p == pron[w] or not all(ph in ARPABET for ph in p.split()):
+                continue
+            if (w, p) not in variant:
+                variant[(w, p)] = f"{w}({sum(v == w for v, _ in variant) + 2})"
+            token[a][w] = variant[(w, p)]
+    lines = [f"<s> {' '.join(token[a].get(w, w) for w in ws)} </s> ({u})" for ws, a, u in zip(texts, accents, ids)]
+    entries = sorted([*pron.items(), *((t, p) for (_, p), t in variant.items())])
+    return lines, entries, changed + len(variant), len(variant)
 
 
 @contextlib.contextmanager
@@ -321,7 +381,10 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
 
     Args:
         recordings: (audio, text) pairs; audio as :func:`knowbot.language.speech.load_audio` takes it
-            (a WAV path, WAV bytes, samples), text what was said.
+            (a WAV path, WAV bytes, samples), text what was said; or (audio, text, accent) triples
+            for recordings of several speakers, each aligned with its own accent's pronunciations
+            (an espeak-ng voice; None: ``accent``): a model adapted on many speakers (``accents`` in
+            the manifest).
         out: the directory to write (it must not exist unless ``overwrite``).
         method: ``"map"`` (a whole adapted model) or ``"mllr"`` (a transform of the base model).
         base: the model to adapt (pocketsphinx's US English model by default).
@@ -378,13 +441,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     elif not isinstance(denoise, bool):
         raise KnowbotError(f"denoise must be True, False or None, not {denoise!r}", field="denoise")
     if accent is not None:
-        from knowbot.language.speech import check_voice, pronounce_many
-
-        check_voice(accent, "accent")
-        try:  # a voice espeak-ng lacks: an error before the long work
-            pronounce_many(["a"], accent)
-        except KnowbotError as e:
-            raise KnowbotError(f"accent {accent!r}: {e.problem}", field="accent") from None
+        _check_accent(accent, "accent")
     base_dir = Path(base) if base is not None else default_model()
     _check_model(base_dir)
     out_dir = Path(out)
@@ -396,6 +453,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     items = list(recordings)
     if not items:
         raise KnowbotError("no recordings to adapt on", field="recordings")
+    own = _recording_accents(items, accent)
     title = progress if isinstance(progress, str) else "adapt"
     prog = Progress(title, total=len(items) + 1 + passes) if progress else None
 
@@ -404,8 +462,8 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         train = _training_copy(base_dir, work)
         audio_dir = work / "audio"
         audio_dir.mkdir()
-        ids, lines, vocab, seconds = [], [], set(), 0.0
-        for i, (audio, text) in enumerate(items):
+        ids, lines, seconds = [], [], 0.0
+        for i, (audio, text, *_) in enumerate(items):
             ws = _words(text, i)
             try:
                 x = load_audio(audio)
@@ -420,14 +478,13 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             write_wav(audio_dir / f"{uid}.wav", prepared[0])
             seconds += len(prepared[0]) / SAMPLE_RATE
             ids.append(uid)
-            lines.append(f"<s> {' '.join(ws)} </s> ({uid})")
-            vocab.update(ws)
+            lines.append(ws)
             if prog:
                 prog.step(uid)
+        lines, entries, accent_words, variants = _transcripts(lines, own, ids, voice, words or {}, accent)
         (work / "train.fileids").write_text("\n".join(ids) + "\n")
         (work / "train.transcription").write_text("\n".join(lines) + "\n")
-        pron, accent_words = _dictionary(vocab, voice, {k.lower(): v for k, v in (words or {}).items()}, accent)
-        (work / "train.dict").write_text("".join(f"{w} {p}\n" for w, p in sorted(pron.items())))
+        (work / "train.dict").write_text("".join(f"{w} {p}\n" for w, p in entries))
 
         params = feat_params(base_dir)
         _run([tools["sphinx_fe"], *(["-argfile", str(base_dir / "feat.params")] if params else []),
@@ -512,8 +569,9 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         model = AdaptedModel(str(out_dir), method, base_name, len(ids), len(ids) - len(ignored),
                              round(seconds, 2), ignored, time.strftime("%Y-%m-%dT%H:%M:%S"), passes,
                              None if noise_db is None else float(noise_db), accent,
-                             None if accent is None else accent_words, bool(denoise),
-                             ADAPTED_GAIN_FLOOR if denoise else None)
+                             None if accent is None and not variants else accent_words, bool(denoise),
+                             ADAPTED_GAIN_FLOOR if denoise else None,
+                             tuple(a for a in dict.fromkeys(own) if a is not None) if len(items[0]) == 3 else ())
         (result / MANIFEST).write_text(json.dumps(model.to_dict(), indent=1) + "\n")
         if out_dir.exists():
             shutil.rmtree(out_dir)
@@ -540,7 +598,8 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
                             None if d.get("accent") is None else str(d["accent"]),
                             None if d.get("accent_words") is None else int(d["accent_words"]),
                             _flag(d.get("denoised", False), "denoised"),
-                            None if d.get("denoise_floor") is None else float(d["denoise_floor"]))
+                            None if d.get("denoise_floor") is None else float(d["denoise_floor"]),
+                            tuple(str(a) for a in d.get("accents", ())))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

@@ -575,3 +575,76 @@ def test_noisy_enrollment_hears_each_reading_with_several_noises():
     assert len(list(enrollment_recordings("en-us", texts[:1], 10))) == 1 + NOISE_COPIES
     with pytest.raises(KnowbotError, match="noisy copies must be a whole number of at least 1, not 0"):
         list(enrollment_recordings("en-us", texts, 10, copies=0))
+
+
+# -- several speakers: the speaker-independent model ---------------------------------------------------
+
+@needs_espeak
+def test_each_speaker_is_aligned_on_its_own_accents_pronunciations():
+    """Recordings of several accents: a word said in an accent that pronounces it otherwise than the
+    dictionary is aligned on an alternative, word(2)..., the other recordings on the dictionary's."""
+    from knowbot.language.adapt import _transcripts
+    from knowbot.language.speech import pronounce
+
+    texts = [["the", "corridor"], ["the", "corridor"], ["near", "the", "corridor"], ["zibbo"]]
+    lines, entries, changed, alternatives = _transcripts(
+        texts, [None, "en-gb", "en-gb-scotland", "en-gb"], ["u000", "u001", "u002", "u003"], "en-us",
+        {"zibbo": "Z IH B OW"}, None)
+    pron = dict(entries)
+    assert lines[0] == "<s> the corridor </s> (u000)" and pron["corridor"] == "K AO R AH D ER"
+    gb, scot = pronounce("corridor", "en-gb"), pronounce("corridor", "en-gb-scotland")
+    assert gb != pron["corridor"] and gb != scot  # non-rhotic and rhotic, both unlike the dictionary's
+    words1, words2 = lines[1].split()[1:-2], lines[2].split()[1:-2]
+    assert pron[words1[1]] == gb and pron[words2[2]] == scot
+    assert re.fullmatch(r"corridor\([23]\)", words1[1]) and {words1[1], words2[2]} == {"corridor(2)", "corridor(3)"}
+    assert lines[3] == "<s> zibbo </s> (u003)"  # the speaker's own pronunciation, in every accent
+    assert [w for w, _ in entries] == sorted(w for w, _ in entries) and pron["zibbo"] == "Z IH B OW"
+    assert alternatives == sum("(" in w for w, _ in entries) == changed >= 2
+    # the model's own accent: its recordings on the dictionary of that accent, no alternative for them
+    lines, entries, changed, alternatives = _transcripts(texts[:2], ["en-gb", "en-gb"], ["u0", "u1"], "en-us", {},
+                                                         "en-gb")
+    assert alternatives == 0 and dict(entries)["corridor"] == gb and changed >= 1
+
+
+@needs_tools
+@needs_espeak
+def test_an_adaptation_on_several_speakers(tmp_path):
+    from knowbot.experiments.speech import speaker_independent_recordings, speaker_independent_voices
+
+    voices = speaker_independent_voices(per_accent=1)[:2]
+    recs = list(speaker_independent_recordings(voices, prompts=PROMPTS[:8]))
+    assert [a for _, _, a in recs] == [v.split("+")[0] for v in voices for _ in range(8)]
+    m = adapt(recs, tmp_path / "si", progress=False)
+    assert (m.utterances, m.aligned, m.accent) == (16, 16, None)
+    assert m.accents == tuple(v.split("+")[0] for v in voices) == load_adapted(tmp_path / "si").accents
+    assert m.accent_words > 0  # words those accents say otherwise than the dictionary
+    assert Recognizer(model=tmp_path / "si").accent is None  # the user's accent is the user's to give
+
+
+@needs_tools
+@needs_espeak
+def test_bad_recordings_of_several_speakers(tmp_path, speak):
+    a = speak(PROMPTS[0])
+    with pytest.raises(KnowbotError, match="all be .audio, text. pairs or all .audio, text, accent. triples") as e:
+        adapt([(a, PROMPTS[0]), (a, PROMPTS[0], "en-gb")], tmp_path / "m", progress=False)
+    assert e.value.field == "recordings"
+    with pytest.raises(KnowbotError, match="accent 'xx-nowhere': .*voice does not exist") as e:
+        adapt([(a, PROMPTS[0], "en-gb"), (a, PROMPTS[0], "xx-nowhere")], tmp_path / "m", progress=False)
+    assert e.value.field == "recordings[1].accent"
+    with pytest.raises(KnowbotError, match="not a voice name") as e:
+        adapt([(a, PROMPTS[0], "en gb")], tmp_path / "m", progress=False)
+    assert not (tmp_path / "m").exists()
+
+
+def test_the_speaker_independent_speakers_are_not_the_test_voices():
+    from knowbot.experiments.speech import SI_ACCENTS, VOICES, speaker_independent_voices
+
+    voices = speaker_independent_voices()
+    assert len(voices) == len(set(voices)) == 3 * len(SI_ACCENTS)
+    assert all("+" in v and v.split("+")[0] not in VOICES for v in voices)  # another accent, another variant
+    assert {v.split("+")[0] for v in voices} == set(SI_ACCENTS)
+    assert not any(v.startswith("en-us-nyc") for v in speaker_independent_voices(("en-us-nyc",)))
+    with pytest.raises(KnowbotError, match="no accent left"):
+        speaker_independent_voices(SI_ACCENTS)
+    with pytest.raises(KnowbotError, match="per_accent must be 1..11, not 0"):
+        speaker_independent_voices(per_accent=0)
