@@ -168,10 +168,12 @@ THESIS_3_5 = {"WER": 0.258, "action F1": 84.82, "full command F1": 71.51}
 
 @register("table-3.5", "Table 3.5: action and full command recognition on text and on speech")
 def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int | None = None,
-              speech_every: int = 5, adapted: bool = True) -> ExperimentResult:
+              speech_every: int = 5, adapted: bool = True, speaker_independent: bool = True) -> ExperimentResult:
     """Action and full command recognition (thesis Table 3.5) on the corpus's text and on speech: every
     ``speech_every``-th command synthesised by espeak-ng (en-us, en-gb; clean, 10 dB), recognised with
-    pocketsphinx's model and, with ``adapted``, with the voice's speaker-adapted model."""
+    pocketsphinx's model, with ``adapted`` with the voice's speaker-adapted model, and with
+    ``speaker_independent`` with the speaker-independent model (adapted to espeak-ng's other English
+    voices, never to the voice it hears: :func:`knowbot.experiments.speech.speaker_independent_model`)."""
     import tempfile
 
     from knowbot.language.grammar import active_grammars
@@ -215,25 +217,25 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                          f"command's context restricted to the corpus's names ({len(small.entries)} names), "
                          "with the voice as the speaker's accent (Recognizer(accent=voice): the grammar words also "
                          "take espeak-ng's pronunciations in that voice, where they differ from the dictionary's)")
-            conditions = [(voice, noise, None) for voice, noise in (("en-us", None), ("en-gb", None),
-                                                                    ("en-us", 10), ("en-gb", 10))]
+            conditions = [(voice, noise, None, "") for voice, noise in (("en-us", None), ("en-gb", None),
+                                                                        ("en-us", 10), ("en-gb", 10))]
             from knowbot.language.adapt import tools_missing
 
             missing = tools_missing()
             tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
-            if adapted and missing:
-                notes.append("speaker-adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
+            where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
+            if (adapted or speaker_independent) and missing:
+                notes.append("adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
             elif adapted:
                 from knowbot.experiments.speech import NOISE_COPIES, NOISE_PASSES, enrolled_model
 
-                where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
                 for voice in ("en-us", "en-gb"):
                     conditions.append((voice, None, enrolled_model(voice, where / voice,
-                                                                   progress=f"enrollment {voice}")))
+                                                                   progress=f"enrollment {voice}"), "adapted"))
                 for voice in ("en-us", "en-gb"):
                     conditions.append((voice, 10, enrolled_model(
                         voice, where / f"{voice}-10dB", noise_db=10,
-                        progress=f"enrollment {voice}, clean + {NOISE_COPIES} x 10 dB")))
+                        progress=f"enrollment {voice}, clean + {NOISE_COPIES} x 10 dB"), "adapted"))
                 notes.append("adapted: pocketsphinx's model MAP-adapted to the voice (knowbot.language.adapt) on the 150 "
                              "enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus command), read "
                              "clean for the clean rows; for the noisy rows each reading also heard with "
@@ -241,8 +243,27 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                              f"{NOISE_PASSES} passes (the second aligns with the first's model), the noisy "
                              "readings denoised (knowbot.language.denoise), as is what that model hears; each "
                              "reading aligned with the voice's own pronunciations (the accent's)")
+            if speaker_independent and not missing:
+                from knowbot.experiments.speech import NOISE_PASSES, SI_NOISE_COPIES, speaker_independent_model, \
+                    speaker_independent_voices
+
+                si_voices = speaker_independent_voices()
+                si = {None: speaker_independent_model(where / "speaker-independent", voices=si_voices,
+                                                      progress=f"speaker-independent model, {len(si_voices)} voices"),
+                      10: speaker_independent_model(where / "speaker-independent-10dB", voices=si_voices, noise_db=10,
+                                                    progress=f"speaker-independent model, {len(si_voices)} voices, "
+                                                             f"clean + {SI_NOISE_COPIES} x 10 dB")}
+                conditions += [(voice, noise, si[noise], "speaker-independent")
+                               for noise in (None, 10) for voice in ("en-us", "en-gb")]
+                notes.append("speaker-independent: pocketsphinx's model MAP-adapted (knowbot.language.adapt) on the 150 "
+                             f"enrollment prompts read by {len(si_voices)} other espeak-ng speakers "
+                             f"({', '.join(si_voices)}: espeak-ng's other English accents, each in voice variants; "
+                             "never en-us or en-gb, never the default variant the test voices speak with), each "
+                             "reading aligned with its accent's pronunciations; for the noisy rows each reading "
+                             f"also heard with {SI_NOISE_COPIES} draw(s) of noise at 10 dB, denoised, in "
+                             f"{NOISE_PASSES} passes: a model that has never heard the voice it is tested on")
             with tmp:
-                for voice, noise, model in conditions:
+                for voice, noise, model, kind in conditions:
                     rec = Recognizer(grammars, accent=voice, **({"model": model} if model is not None else {}))
                     hyp_of: dict[int, str] = {}
                     for ctx in contexts:
@@ -252,13 +273,13 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                         rec.activate(ctx)
                         res = speech_run([spoken[i]["text"] for i in idx], "", voices=(voice,), noise_db=(noise,),
                                          recognizer=rec, progress=f"table-3.5 speech {voice} {noise or 'clean'} "
-                                                                  f"{'adapted ' if model else ''}{ctx}")
+                                                                  f"{kind + ' ' if kind else ''}{ctx}")
                         hyp_of.update({i: r[3] for i, r in zip(idx, res)})
                     hyps = [hyp_of[i] for i in range(len(spoken))]
                     items = [(c, parse_text(h, c["context"])) for c, h in zip(spoken, hyps)]
                     s = recognition_scores(items)
                     label = f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean") \
-                        + (", adapted" if model is not None else "")
+                        + (f", {kind}" if kind else "")
                     misheard += [{"input": label, "context": c["context"], "said": " ".join(tokenize(c["text"])),
                                   "heard": h} for c, h in zip(spoken, hyps) if h != " ".join(tokenize(c["text"]))]
                     rows.append({"input": label,

@@ -438,12 +438,14 @@ def _block(cases: list[_Case], grammar: str, model: str, rows: list[dict[str, An
 
 
 @register("rejection", "Out-of-grammar rejection on espeak-ng speech: OOG rejected vs in-grammar wrongly rejected")
-def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> ExperimentResult:
+def rejection(data: Path, out: Path | None, *, adapted: bool = True,
+              speaker_independent: bool = True) -> ExperimentResult:
     """The held-out sentences of ``speech_rejection.yaml`` on its sample grammar (clean and 10 dB) and
-    on the language package's command grammar (clean), with pocketsphinx's model and, with ``adapted``,
+    on the language package's command grammar (clean), with pocketsphinx's model, with ``adapted``
     with each voice's speaker-adapted model (:func:`enrolled_model`: the enrollment prompts read clean,
     for clean speech; clean plus ``NOISE_COPIES`` copies at 10 dB in ``NOISE_PASSES`` passes, for noisy
-    speech)."""
+    speech), and with ``speaker_independent`` with the model adapted to other synthetic speakers
+    (:func:`speaker_independent_model`, clean and for noise), which never heard the test voices."""
     import tempfile
 
     from knowbot.language.adapt import tools_missing
@@ -474,10 +476,10 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
         ("pocketsphinx", {(v, n): {"accent": v} for v in VOICES for n in (None, 10)})]
     missing = tools_missing()
     tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
-    if adapted and missing:
-        notes.append("speaker-adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
+    where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
+    if (adapted or speaker_independent) and missing:
+        notes.append("adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
     elif adapted:
-        where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
         clean = {v: enrolled_model(v, where / v, progress=f"enrollment {v}") for v in VOICES}
         noisy = {v: enrolled_model(v, where / f"{v}-10dB", noise_db=10, progress=f"enrollment {v}, clean + {NOISE_COPIES} x 10 dB")
                  for v in VOICES}
@@ -491,13 +493,27 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
                      "the margin is the adapted models' "
                      "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; for the models adapted for noise "
                      "ADAPTED_NOISY_MARGIN_*)")
+    if speaker_independent and not missing:
+        si_voices = speaker_independent_voices()
+        si = {None: speaker_independent_model(where / "speaker-independent", voices=si_voices,
+                                              progress=f"speaker-independent model, {len(si_voices)} voices"),
+              10: speaker_independent_model(where / "speaker-independent-10dB", voices=si_voices, noise_db=10,
+                                            progress=f"speaker-independent model, {len(si_voices)} voices, "
+                                                     f"clean + {SI_NOISE_COPIES} x 10 dB")}
+        models.append(("speaker-independent", {(v, n): {"model": si[n], "accent": v} for v in VOICES
+                                               for n in (None, 10)}))
+        notes.append(f"speaker-independent: pocketsphinx's model MAP-adapted on the enrollment prompts read by "
+                     f"{len(si_voices)} other espeak-ng speakers ({', '.join(si_voices)}; never a test voice), each "
+                     "reading aligned with its accent's pronunciations; for noise each reading also heard with "
+                     f"{SI_NOISE_COPIES} draw(s) at 10 dB, denoised, in {NOISE_PASSES} passes; each test voice is "
+                     "recognised with its accent, and with the adapted models' margins")
     t_cpu = {"sample": 0.0, "command": 0.0}
     t_audio = {"sample": 0.0, "command": 0.0}
     dropped_all: dict[str, list[str]] = {}
     with tmp:
         for model, kws in models:
-            weights = ADAPTED_MARGIN_WEIGHTS if model == "adapted" else None
-            noisy_weights = ADAPTED_NOISY_MARGIN_WEIGHTS if model == "adapted" else None
+            weights = ADAPTED_MARGIN_WEIGHTS if model != "pocketsphinx" else None
+            noisy_weights = ADAPTED_NOISY_MARGIN_WEIGHTS if model != "pocketsphinx" else None
             for grammar, g_jsgf, sents, noises in (("sample", jsgf, sentences, (None, 10)),
                                                    ("command", big, big_sentences, (None,))):
                 cases: list[_Case] = []
@@ -513,7 +529,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True) -> Experime
                         cases += cs
                         for k, items in dropped.items():
                             dropped_all.setdefault(f"{k} by the {grammar} grammar", items)
-                prefix = ("" if grammar == "sample" else "command grammar: ") + ("adapted: " if model == "adapted" else "")
+                prefix = ("" if grammar == "sample" else "command grammar: ") + (f"{model}: " if model != "pocketsphinx" else "")
                 _block(cases, grammar, model, rows, summary, prefix, weights, noisy_weights)
                 if model == "pocketsphinx" and grammar == "sample" and out is not None:
                     import json

@@ -62,6 +62,13 @@ def register(sub: Any, parser_class: type) -> None:
     src = ad.add_mutually_exclusive_group()
     src.add_argument("--voice", metavar="VOICE",
                      help="a synthetic speaker: espeak-ng reads every prompt in this voice (e.g. en-us, en-gb)")
+    src.add_argument("--voices", metavar="VOICE", nargs="+",
+                     help="several synthetic speakers (e.g. en-029+m2 en-gb-scotland+f2), each reading every prompt "
+                          "and aligned with its own accent (the voice without its variant): a model of no one "
+                          "speaker, for voices it has not heard")
+    src.add_argument("--speaker-independent", action="store_true",
+                     help="--voices of the speaker-independent model: espeak-ng's English accents other than "
+                          "en-us and en-gb, three variants each (18 speakers; about 5 min)")
     src.add_argument("--recordings", metavar="RDIR", help="your recordings: RDIR/NAME.wav with RDIR/NAME.txt")
     src.add_argument("--prompts-list", action="store_true",
                      help="print the prompts to read, numbered (the names to record them under), and exit")
@@ -73,7 +80,8 @@ def register(sub: Any, parser_class: type) -> None:
     ad.add_argument("--noise-db", type=float, metavar="SNR",
                     help="with --voice: also adapt on noisy copies of every prompt, white noise at this SNR (dB)")
     ad.add_argument("--noise-copies", type=int, metavar="N",
-                    help="with --noise-db: noisy copies of every prompt, each its own noise (default 6)")
+                    help="with --noise-db: noisy copies of every prompt, each its own noise (default 6; "
+                         "1 with --voices)")
     ad.add_argument("--passes", type=int, metavar="N",
                     help="MAP: alignment and re-estimation passes, 1..5 (default 2 with --noise-db and MAP, else 1); "
                          "each pass after the first aligns again with the model the one before made")
@@ -81,7 +89,7 @@ def register(sub: Any, parser_class: type) -> None:
                     help="the speaker's accent as an espeak-ng voice (e.g. en-gb), recorded with the model (with "
                          "--recordings it also pronounces the words the dictionary lacks): "
                          "knowbot listen --model DIR then gives grammar words its pronunciations too "
-                         "(default: the --voice for a synthetic speaker, none for --recordings)")
+                         "(default: the --voice for a synthetic speaker, none for --recordings and --voices)")
     ad.add_argument("--denoise", action=argparse.BooleanOptionalAction, default=None,
                     help="take steady noise out of the recordings first, and out of what the model hears "
                          "(default: with --noise-db)")
@@ -221,9 +229,14 @@ def _adapt(args: argparse.Namespace) -> int:
         return _prompts_list(enrollment_prompts(args.prompts), args)
     if args.write_texts:
         raise KnowbotError("--write-texts goes with --prompts-list", field="--write-texts")
-    if args.voice is None and args.recordings is None:
+    if args.speaker_independent:
+        from knowbot.experiments.speech import speaker_independent_voices
+
+        args.voices = speaker_independent_voices()
+    if args.voice is None and args.recordings is None and not args.voices:
         raise KnowbotError("adapt to whom? give --recordings RDIR (your recordings; --prompts-list prints what "
-                           "to read) or --voice VOICE (a synthetic espeak-ng speaker)", field="recordings")
+                           "to read), --voice VOICE (a synthetic espeak-ng speaker) or --voices VOICE... "
+                           "(several)", field="recordings")
     if not args.out:
         raise KnowbotError("give the model directory to write: -o DIR", field="--out")
     if args.passes is not None and not 1 <= args.passes <= MAX_PASSES:
@@ -234,15 +247,16 @@ def _adapt(args: argparse.Namespace) -> int:
         for opt, given in (("--prompts", args.prompts), ("--noise-db", args.noise_db),
                            ("--noise-copies", args.noise_copies)):
             if given is not None:
-                raise KnowbotError(f"{opt} is for --voice (a synthetic speaker), not --recordings", field=opt)
+                raise KnowbotError(f"{opt} is for --voice and --voices (synthetic speakers), not --recordings",
+                                   field=opt)
         recordings, names = _recorded(Path(args.recordings))
         voice = args.accent if args.accent not in (None, "none") else "en-us"
     else:
         if args.noise_copies is not None and args.noise_db is None:
             raise KnowbotError("--noise-copies goes with --noise-db", field="--noise-copies")
-        recordings, names = _synthetic(enrollment_prompts(args.prompts), args.voice, args.noise_db,
-                                       args.noise_copies)
-        voice = args.voice
+        recordings, names = _synthetic(enrollment_prompts(args.prompts), args.voices or [args.voice], args.noise_db,
+                                       args.noise_copies, several=bool(args.voices))
+        voice = args.voice or "en-us"
     model = _run_adapt(recordings, names, args, voice)
 
     if args.json:
@@ -267,7 +281,7 @@ def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voic
     noisy = args.noise_db is not None
     passes = args.passes if args.passes is not None else NOISE_PASSES if noisy and args.method == "map" else 1
     try:
-        accent = args.accent if args.accent is not None else args.voice
+        accent = args.accent if args.accent is not None else args.voice  # several voices: no one accent
         return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
                      passes=passes, noise_db=args.noise_db, accent=None if accent == "none" else accent,
                      denoise=args.denoise, progress=f"adapt {Path(args.out).name}")
@@ -335,35 +349,50 @@ def _recorded(rdir: Path) -> tuple[list[tuple[Path, str]], list[str]]:
     return pairs, [wavs[stem].name for stem in sorted(wavs)]
 
 
-def _synthetic(prompts: list[str], voice: str, noise_db: float | None,
-               copies: int | None = None) -> tuple[Iterator[tuple[Any, str]], list[str]]:
-    """A synthetic speaker's recordings: every prompt spoken by espeak-ng (with 0.25 s of silence either
+def _synthetic(prompts: list[str], voices: list[str], noise_db: float | None,
+               copies: int | None = None, several: bool = False) -> tuple[Iterator[tuple[Any, ...]], list[str]]:
+    """Synthetic speakers' recordings: every prompt spoken by espeak-ng (with 0.25 s of silence either
     side, as the experiments' test utterances), and with ``noise_db`` ``copies`` noisy copies after each
-    (:data:`knowbot.experiments.speech.NOISE_COPIES` by default); made as
+    (:data:`knowbot.experiments.speech.NOISE_COPIES` by default, ``SI_NOISE_COPIES`` for several voices);
+    one speaker gives (audio, text) pairs, ``several`` (``--voices``) (audio, text, accent) triples
+    (:func:`knowbot.experiments.speech.speaker_independent_recordings`); made as
     :func:`knowbot.language.adapt.adapt` reads them (after it has checked its other arguments)."""
-    from knowbot.experiments.speech import NOISE_COPIES
-    from knowbot.language.speech import espeak_available
+    from knowbot.experiments.speech import NOISE_COPIES, SI_NOISE_COPIES
+    from knowbot.language.speech import check_voice, espeak_available, pronounce_many
 
+    field = "--voices" if several else "--voice"
     if not espeak_available():
-        raise KnowbotError("a synthetic speaker needs espeak-ng (apt-get install espeak-ng)", field="--voice")
+        raise KnowbotError("a synthetic speaker needs espeak-ng (apt-get install espeak-ng)", field=field)
+    for v in voices:
+        check_voice(v, field)
+        try:  # a voice espeak-ng lacks: an error naming it before the long work
+            pronounce_many(["a"], v)
+        except KnowbotError as e:
+            raise KnowbotError(f"voice {v!r}: {e.problem}", field=field) from None
+    if len(set(voices)) < len(voices):
+        raise KnowbotError(f"{field}: a voice given twice", field=field)
     if noise_db is not None and not -30 <= noise_db <= 60:
         raise KnowbotError(f"--noise-db must be -30..60 dB, not {noise_db:g}", field="--noise-db")
-    copies = NOISE_COPIES if copies is None else copies
+    copies = (SI_NOISE_COPIES if several else NOISE_COPIES) if copies is None else copies
     if not 1 <= copies <= 20:
         raise KnowbotError(f"--noise-copies must be 1..20, not {copies}", field="--noise-copies")
     names = []
-    for i in range(len(prompts)):
-        names.append(f"prompt {i + 1} ({voice})")
-        if noise_db is not None:
-            names += [f"prompt {i + 1} ({voice}, {noise_db:g} dB" + (f", copy {k + 1})" if copies > 1 else ")")
-                      for k in range(copies)]
+    for voice in voices:
+        for i in range(len(prompts)):
+            names.append(f"prompt {i + 1} ({voice})")
+            if noise_db is not None:
+                names += [f"prompt {i + 1} ({voice}, {noise_db:g} dB" + (f", copy {k + 1})" if copies > 1 else ")")
+                          for k in range(copies)]
 
-    def recordings() -> Iterator[tuple[Any, str]]:
-        from knowbot.experiments.speech import enrollment_recordings
+    def recordings() -> Iterator[tuple[Any, ...]]:
+        from knowbot.experiments.speech import enrollment_recordings, speaker_independent_recordings
         from knowbot.progress import Progress
 
-        prog = Progress(f"synthesise {voice}", total=len(names))
-        for x, text in enrollment_recordings(voice, prompts, noise_db, copies=copies):
-            yield x, text
-            prog.step(text)
+        prog = Progress(f"synthesise {voices[0]}" if not several else f"synthesise {len(voices)} voices",
+                        total=len(names))
+        items = (speaker_independent_recordings(voices, noise_db, copies=copies, prompts=prompts) if several
+                 else enrollment_recordings(voices[0], prompts, noise_db, copies=copies))
+        for item in items:
+            yield item
+            prog.step(item[1])
     return recordings(), names

@@ -648,3 +648,26 @@ def test_the_speaker_independent_speakers_are_not_the_test_voices():
         speaker_independent_voices(SI_ACCENTS)
     with pytest.raises(KnowbotError, match="per_accent must be 1..11, not 0"):
         speaker_independent_voices(per_accent=0)
+
+
+@needs_tools
+@needs_espeak
+def test_cli_adapt_on_several_voices(tmp_path, capsys):
+    prompts = tmp_path / "prompts.txt"
+    prompts.write_text("\n".join(PROMPTS[100:106]) + "\n")
+    out = tmp_path / "si"
+    for bad, problem in ((["--voices", "en-029+m2", "en-029+m2"], "--voices: a voice given twice"),
+                         (["--voices", "en-029+m2", "en gb"], "not a voice name: 'en gb'"),
+                         (["--voices", "en-029+m2", "xx-nowhere"], "voice 'xx-nowhere': ")):
+        assert main(["adapt", "-o", str(out), "--prompts", str(prompts), *bad]) == 2
+        assert problem in capsys.readouterr().err
+    assert not out.exists()
+    assert main(["adapt", "-o", str(out), "--prompts", str(prompts), "--voices", "en-029+m2", "en-gb-scotland+f2",
+                 "--noise-db", "10", "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    # each voice reads the 6 prompts, each reading also heard once (SI_NOISE_COPIES) with noise
+    assert (doc["utterances"], doc["aligned"], doc["passes"], doc["noise_db"]) == (24, 24, 2, 10.0)
+    assert (doc["accent"], doc["accents"]) == (None, ["en-029", "en-gb-scotland"])
+    with pytest.raises(SystemExit):  # one source of recordings
+        main(["adapt", "-o", str(out), "--voices", "en-029+m2", "--voice", "en-us"])
+    capsys.readouterr()
