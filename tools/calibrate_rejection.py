@@ -17,6 +17,8 @@ sentences (`knowbot experiments run rejection`) and table-3.5's commands are not
     .venv/bin/python tools/calibrate_rejection.py --set loop_downsampling=2  # with other Recognizer settings
     .venv/bin/python tools/calibrate_rejection.py --set 'accent="voice"'  # each voice with its accent
     .venv/bin/python tools/calibrate_rejection.py --from-json cases.json [--adapted x]  # choose again, no recognition
+    .venv/bin/python tools/calibrate_rejection.py --model /tmp/knowbot-si/si-clean-a3 --set 'accent="voice"' \
+        --max-false 0.02   # one model for both voices (the speaker-independent model)
 
 With --adapted, each voice is recognised with its speaker-adapted model (the enrollment prompts, clean:
 knowbot.experiments.speech.enrolled_model), and the margin chosen is the adapted models' (ADAPTED_MARGIN_*).
@@ -96,6 +98,10 @@ def main() -> int:
                     help="in-grammar rejection allowed on dev, on each grammar (default 0.04, under the 5 %% target)")
     ap.add_argument("--grammars", default="sample,commands", help="sample, commands or both (default)")
     ap.add_argument("--json", help="write the dev measurements here")
+    ap.add_argument("--model", metavar="DIR",
+                    help="recognise every voice with this adapted model (e.g. the speaker-independent model, "
+                         "with --set 'accent=\"voice\"'); the margin chosen is the adapted models'")
+    ap.add_argument("--noisy-model", metavar="DIR", help="with --model and --noise-db: the model for the noisy set")
     ap.add_argument("--adapted", metavar="DIR",
                     help="recognise with each voice's speaker-adapted model (enrollment prompts, clean; made in DIR) "
                          "and choose ADAPTED_MARGIN_WEIGHTS and ADAPTED_MARGIN_OFFSET")
@@ -147,6 +153,14 @@ def main() -> int:
                             for v in VOICES}
     elif args.reuse:
         ap.error("--reuse goes with --adapted")
+    if args.model and not args.from_json:  # one model for every voice (the speaker-independent model)
+        from pathlib import Path
+
+        models = {v: Path(args.model) for v in VOICES}
+        if args.noise_db is not None:
+            if not args.noisy_model:
+                ap.error("--model with --noise-db needs --noisy-model DIR")
+            noisy_models = {v: Path(args.noisy_model) for v in VOICES}
     todo = [(w, None) for w in filter(None, args.grammars.split(","))]
     if args.noise_db is not None and not args.from_json:
         todo.append(("sample", args.noise_db))
@@ -186,6 +200,15 @@ def main() -> int:
             print(f"{g}: dev {len(ig)} in-grammar, {len(og)} out-of-grammar recognitions; out of grammar rejected "
                   f"{rejected[g]}/{len(og)} = {100 * rejected[g] / len(og):.1f} %, in grammar {false}/{len(ig)} = "
                   f"{100 * false / len(ig):.1f} %")
+            if prefix:  # what the shipped margin for such models does on them
+                from knowbot.language import speech
+
+                vec = [getattr(speech, name + "_WEIGHTS")[k] for k in KEYS]
+                off = getattr(speech, name + "_OFFSET")
+                r = sum(1 for f in og if not f or np.dot(vec, f) < off)
+                fr = sum(1 for f in ig if not f or np.dot(vec, f) < off)
+                print(f"  with the shipped {name}_*: out of grammar rejected {100 * r / len(og):.1f} %, "
+                      f"in grammar {100 * fr / len(ig):.1f} %")
             if noisy:  # what the shipped clean margin did on them
                 from knowbot.language import speech
 
