@@ -3,7 +3,10 @@
 noise, recognised by pocketsphinx on a JSGF grammar.
 
 All the speech is synthetic (espeak-ng); no recordings of people are used, so the figures say how the
-recogniser does on clear synthetic voices, not on people in a noisy room.
+recogniser does on clear synthetic voices, not on people in a noisy room. Three acoustic models are
+compared: pocketsphinx's own (trained on people), one adapted to the test voice (:func:`enrolled_model`,
+the user enrolled) and one adapted to other synthetic speakers that never heard the test voice
+(:func:`speaker_independent_model`, the user did not enroll).
 """
 from __future__ import annotations
 
@@ -251,10 +254,14 @@ default one the test voices speak with: accent k takes variants k, k+6, ... (mod
 :data:`SI_VOICES_PER_ACCENT`."""
 
 SI_VOICES_PER_ACCENT = 3
+"""Voice variants an accent for the speaker-independent model (18 speakers). On the dev commands
+(``tools/speaker_independent_dev.py --per-accent 3|5``) five gave the same WER, clean en-us / en-gb 0.016 /
+0.041, in 8 min instead of 5."""
 
 SI_NOISE_COPIES = 1
 """Noisy copies of each reading for the speaker-independent model adapted for noise (many speakers
-already give it 18 readings of each prompt)."""
+already give it 18 readings of each prompt): dev commands at 10 dB (``tools/speaker_independent_dev.py
+--snr 10``) WER en-us / en-gb 0.012 / 0.074, the model made in 16 min."""
 
 SI_NOISE_SEED = 8_880_000
 """Seeds the speaker-independent enrollment's noise (speaker k: this + 100,000 k)."""

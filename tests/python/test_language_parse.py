@@ -187,6 +187,29 @@ def test_table_3_5_speech_lists_what_it_misheard(tmp_path):
         assert (w > 0) == any(m["input"] == row for m in misheard), (row, w, misheard)
 
 
+def test_table_3_5_speaker_independent_rows(tmp_path, monkeypatch):
+    """The speaker-independent rows: a model adapted on other voices (here two, on 8 prompts, to keep it
+    quick), clean and for noise, each test voice heard with it and its accent."""
+    import knowbot.experiments.speech as sp
+    import knowbot.language.adapt as ad
+    from knowbot.experiments.language import table_3_5
+    from knowbot.language.speech import espeak_available
+
+    if not espeak_available() or ad.tools_missing():
+        pytest.skip("needs espeak-ng and SphinxTrain's tools (make deps)")
+    prompts = ad.enrollment_prompts()[:8]
+    monkeypatch.setattr(ad, "enrollment_prompts", lambda path=None: prompts)
+    monkeypatch.setattr(sp, "speaker_independent_voices", lambda *a, **k: ["en-029+m2", "en-gb-scotland+f2"])
+    r = table_3_5(tmp_path, tmp_path, limit=20, speech_every=10, adapted=False)  # 2 commands
+    rows = [row["input"] for row in r.rows if row["input"].startswith("speech")]
+    assert rows[4:] == [f"speech {v} {n}, speaker-independent" for n in ("clean", "10 dB SNR") for v in ("en-us", "en-gb")]
+    for noise, d in ((None, "speaker-independent"), (10.0, "speaker-independent-10dB")):
+        m = ad.load_adapted(tmp_path / "enrolled" / d)
+        assert (m.accent, m.accents, m.noise_db, m.utterances) == \
+            (None, ("en-029", "en-gb-scotland"), noise, 16 if noise is None else 32)
+    assert any("en-029+m2, en-gb-scotland+f2" in n and "never en-us or en-gb" in n for n in r.notes)
+
+
 def test_generalises_to_blind_commands(p):
     """80 HuRIC-style commands annotated without looking at the grammar (tests/python/data)."""
     from collections import Counter
