@@ -75,7 +75,8 @@ class AdaptedModel:
     for (None: clean); ``accent``, the speaker's accent as an espeak-ng voice (None: not given), which
     the recogniser takes pronunciations from (``Recognizer(accent=...)``); ``accent_words``, how many
     words of the recordings were aligned with the accent's pronunciation instead of the dictionary's
-    (None: made before the alignment took the accent's, or no accent); ``denoised``, the recordings went
+    (None: made before the alignment took the accent's, or no accent; with ``accents``, the words of
+    the dictionary's accent plus the alternatives other accents were aligned on); ``denoised``, the recordings went
     through :func:`knowbot.language.denoise.denoise` first, and the recogniser denoises what it hears with
     the model too, with the filter's gain floor ``denoise_floor`` (None: the filter's default);
     ``accents``, the recordings' own accents (several speakers: ``(audio, text, accent)`` recordings),
