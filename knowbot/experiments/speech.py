@@ -457,7 +457,8 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
 
     from knowbot.language.adapt import tools_missing
     from knowbot.language.speech import (ADAPTED_MARGIN_OFFSET, ADAPTED_MARGIN_WEIGHTS, ADAPTED_NOISY_MARGIN_OFFSET,
-                                         ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET, Recognizer, espeak_available)
+                                         ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET, SI_NOISY_MARGIN_WEIGHTS,
+                                         Recognizer, espeak_available)
 
     if not espeak_available():
         raise KnowbotError("the rejection experiment needs espeak-ng: `apt-get install espeak-ng`")
@@ -513,14 +514,16 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
                      f"{len(si_voices)} other espeak-ng speakers ({', '.join(si_voices)}; never a test voice), each "
                      "reading aligned with its accent's pronunciations; for noise each reading also heard with "
                      f"{SI_NOISE_COPIES} draw(s) at 10 dB, denoised, in {NOISE_PASSES} passes; each test voice is "
-                     "recognised with its accent, and with the adapted models' margins")
+                     "recognised with its accent, with the adapted models' clean margin (ADAPTED_MARGIN_*) and, "
+                     "for noise, a margin of its own (SI_NOISY_MARGIN_*)")
     t_cpu = {"sample": 0.0, "command": 0.0}
     t_audio = {"sample": 0.0, "command": 0.0}
     dropped_all: dict[str, list[str]] = {}
     with tmp:
         for model, kws in models:
             weights = ADAPTED_MARGIN_WEIGHTS if model != "pocketsphinx" else None
-            noisy_weights = ADAPTED_NOISY_MARGIN_WEIGHTS if model != "pocketsphinx" else None
+            noisy_weights = {"pocketsphinx": None, "speaker-independent": SI_NOISY_MARGIN_WEIGHTS}.get(
+                model, ADAPTED_NOISY_MARGIN_WEIGHTS)
             for grammar, g_jsgf, sents, noises in (("sample", jsgf, sentences, (None, 10)),
                                                    ("command", big, big_sentences, (None,))):
                 cases: list[_Case] = []

@@ -746,6 +746,18 @@ ADAPTED_NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "ab
                                                   "worst": 0.1}
 ADAPTED_NOISY_MARGIN_OFFSET = -28.6
 
+# The speaker-independent model adapted for noise (several speakers: the manifest's ``accents``;
+# knowbot.experiments.speech.speaker_independent_model with ``noise_db``) has never heard the voice, and its
+# in-grammar commands score further from the phone loop than a speaker's own model's: on the sample
+# grammar's dev sentences at 10 dB, ADAPTED_NOISY_MARGIN_* rejected 98.0 % of the out-of-grammar ones with
+# 5.0 % of the in-grammar ones (and 8.8 % of the rejection experiment's held-out in-grammar ones). Chosen
+# by ``tools/calibrate_rejection.py --model SI --noisy-model SI-10dB --noise-db 10 --grammars sample --set
+# 'accent="voice"' --max-false 0.02`` on those dev sentences, each voice with its accent: 96.0 % / 1.2 %.
+# Clean, the adapted margin serves it (99.0 % / 1.2 % and 91.7 % / 2.3 % on the two grammars' dev).
+SI_NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": 0.0, "words": 0.0,
+                                             "worst": 0.5}
+SI_NOISY_MARGIN_OFFSET = -63.2
+
 
 NOISE_FLOOR = 30.0
 """RMS (int16 units, -61 dBFS) of a fixed Gaussian noise floor added to the audio before decoding.
@@ -936,7 +948,8 @@ class Recognizer:
 
     The rejection margin's weights and offset are the attributes ``margin_weights`` and ``margin_offset``:
     the model's (``MARGIN_*``; with a speaker adaptation ``ADAPTED_MARGIN_*``, or ``ADAPTED_NOISY_MARGIN_*``
-    when it was adapted for noise) unless set.
+    when it was adapted for noise, ``SI_NOISY_MARGIN_*`` when it was adapted for noise on several speakers)
+    unless set.
 
     Raises:
         KnowbotError: a bad grammar, a word that cannot be pronounced, bad settings.
@@ -1018,6 +1031,8 @@ class Recognizer:
             manifest = load_adapted(model)
             if manifest.noise_db is None:
                 self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
+            elif manifest.accents:  # many speakers, for noise: the speaker-independent model
+                self.margin_weights, self.margin_offset = dict(SI_NOISY_MARGIN_WEIGHTS), SI_NOISY_MARGIN_OFFSET
             else:  # adapted for noise: it will hear noise
                 self.margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)
                 self.margin_offset = ADAPTED_NOISY_MARGIN_OFFSET

@@ -668,6 +668,11 @@ def test_cli_adapt_on_several_voices(tmp_path, capsys):
     # each voice reads the 6 prompts, each reading also heard once (SI_NOISE_COPIES) with noise
     assert (doc["utterances"], doc["aligned"], doc["passes"], doc["noise_db"]) == (24, 24, 2, 10.0)
     assert (doc["accent"], doc["accents"]) == (None, ["en-029", "en-gb-scotland"])
+    from knowbot.language import speech
+
+    # the speaker-independent model adapted for noise has a margin of its own
+    assert (Recognizer(model=out).margin_weights, Recognizer(model=out).margin_offset) == \
+        (speech.SI_NOISY_MARGIN_WEIGHTS, speech.SI_NOISY_MARGIN_OFFSET)
     with pytest.raises(SystemExit):  # one source of recordings
         main(["adapt", "-o", str(out), "--voices", "en-029+m2", "--voice", "en-us"])
     capsys.readouterr()
