@@ -153,6 +153,10 @@ def main() -> int:
                             for v in VOICES}
     elif args.reuse:
         ap.error("--reuse goes with --adapted")
+    if args.model and args.adapted:
+        ap.error("--model or --adapted, not both")
+    if args.noisy_model and not args.model:
+        ap.error("--noisy-model goes with --model")
     if args.model and not args.from_json:  # one model for every voice (the speaker-independent model)
         from pathlib import Path
 
@@ -185,7 +189,7 @@ def main() -> int:
     if args.json and not args.from_json:
         with open(args.json, "w") as fh:
             json.dump(dump, fh, indent=1)
-    prefix = "ADAPTED_" if models or args.adapted else ""
+    prefix = "ADAPTED_" if models or args.adapted or args.model else ""
     # clean sets choose the clean margin, noisy ones ("sample 10 dB") the margin for models adapted for noise
     for noisy in (False, True):
         part = {g: v for g, v in sets.items() if ("dB" in g) == noisy}
@@ -193,6 +197,8 @@ def main() -> int:
             continue
         w, thr, rejected = choose(part, args.max_false)
         name = prefix + ("NOISY_" if noisy else "") + "MARGIN"  # noisy sets: the models adapted for noise
+        if noisy and args.model:  # one model of several speakers, for noise: the speaker-independent one's
+            name = "SI_NOISY_MARGIN"
         print(f"{name}_WEIGHTS =", dict(zip(KEYS, w)))
         print(f"{name}_OFFSET = {thr:.1f}   (in-grammar rejected <= {args.max_false:.1%} on dev, each grammar)")
         for g, (ig, og) in part.items():

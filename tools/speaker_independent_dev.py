@@ -53,7 +53,7 @@ def main() -> int:
         settings = {k: json.loads(v) for k, v in (a.split("=", 1) for a in args.set)}
         snr = None if args.snr == "clean" else float(args.snr)
     except ValueError:
-        ap.error(f"--set takes KEY=VALUE with a JSON value, --snr a number of dB or clean")
+        ap.error("--set takes KEY=VALUE with a JSON value, --snr a number of dB or clean")
     commands = load_corpus()
     lexicon = corpus_lexicon(commands)
     dev = [c for i, c in enumerate(commands) if i % 10 in (2, 7)]
@@ -65,7 +65,8 @@ def main() -> int:
     def model(exclude: tuple[str, ...]) -> Path:
         voices = speaker_independent_voices(exclude, per_accent=args.per_accent)
         d = args.models / (f"si-{tag}-a{args.per_accent}" + ("" if not exclude else "-no-" + "-".join(exclude)))
-        if args.rebuild or not (d / MANIFEST).is_file() or load_adapted(d).noise_db != snr:
+        if args.rebuild or not (d / MANIFEST).is_file() or load_adapted(d).noise_db != snr \
+                or (args.passes is not None and load_adapted(d).passes != args.passes):
             t0 = time.perf_counter()
             speaker_independent_model(d, voices=voices, noise_db=snr, copies=args.copies, passes=args.passes,
                                       progress=f"speaker-independent model, {len(voices)} voices")
@@ -83,8 +84,9 @@ def main() -> int:
         if args.near_out and v in NEAR:
             runs.append((f"speaker-independent without {NEAR[v]}", model((NEAR[v],))))
         for name, m in runs:
-            rec = Recognizer(dict(grammars), accent=v, **({"model": m} if m is not None else {}),
-                             **{k: (v if k == "accent" and x == "voice" else x) for k, x in settings.items()})
+            rec = Recognizer(dict(grammars), **{"accent": v, **({"model": m} if m is not None else {}),
+                                                **{k: (v if k == "accent" and x == "voice" else x)
+                                                   for k, x in settings.items()}})
             hyps, rejected = [], 0
             for c, x in zip(dev, tests):
                 rec.activate(c["context"])

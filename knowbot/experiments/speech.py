@@ -271,6 +271,10 @@ def speaker_independent_voices(exclude: Sequence[str] = (), per_accent: int = SI
     """The synthetic speakers of the speaker-independent model: each accent of :data:`SI_ACCENTS` but
     ``exclude`` with ``per_accent`` variants (``en-029+m2``...); none is a test voice (the test voices
     speak with espeak-ng's default variant, in accents not among these)."""
+    unknown = [a for a in exclude if a not in SI_ACCENTS]
+    if unknown:
+        raise KnowbotError(f"not an accent of the speaker-independent model: {unknown[0]!r} (they are "
+                           f"{', '.join(SI_ACCENTS)})", field="exclude")
     accents = [a for a in SI_ACCENTS if a not in exclude]
     if not accents:
         raise KnowbotError("no accent left for the speaker-independent model", field="exclude")
@@ -325,7 +329,8 @@ def made_as_enrolled(model_dir: str | Path, voice: str, *, noise_db: float | Non
     m = load_adapted(model_dir)
     noisy = noise_db is not None
     return (m.accent, m.noise_db, m.passes, m.denoised, m.denoise_floor) == \
-        (voice, noise_db, passes, noisy, ADAPTED_GAIN_FLOOR if noisy else None) and m.accent_words is not None
+        (voice, noise_db, passes, noisy, ADAPTED_GAIN_FLOOR if noisy else None) and m.accent_words is not None \
+        and not m.accents
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -457,7 +462,8 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
 
     from knowbot.language.adapt import tools_missing
     from knowbot.language.speech import (ADAPTED_MARGIN_OFFSET, ADAPTED_MARGIN_WEIGHTS, ADAPTED_NOISY_MARGIN_OFFSET,
-                                         ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET, SI_NOISY_MARGIN_WEIGHTS,
+                                         ADAPTED_NOISY_MARGIN_WEIGHTS, MARGIN_OFFSET, SI_NOISY_MARGIN_OFFSET,
+                                         SI_NOISY_MARGIN_WEIGHTS,
                                          Recognizer, espeak_available)
 
     if not espeak_available():
@@ -551,6 +557,9 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
     if len(models) > 1:
         summary["adapted margin offsets (shipped: clean, adapted for noise)"] = [ADAPTED_MARGIN_OFFSET,
                                                                                 ADAPTED_NOISY_MARGIN_OFFSET]
+    if any(m == "speaker-independent" for m, _ in models):
+        summary["speaker-independent margin offsets (shipped: clean, for noise)"] = [ADAPTED_MARGIN_OFFSET,
+                                                                                    SI_NOISY_MARGIN_OFFSET]
     for g in ("sample", "command"):
         summary[f"recognition CPU x real time, {g} grammar (both passes)"] = \
             round(t_cpu[g] / t_audio[g], 4) if t_audio[g] else None

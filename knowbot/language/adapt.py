@@ -27,6 +27,7 @@ from __future__ import annotations
 
 import contextlib
 import json
+from collections import Counter
 import os
 import re
 import shutil
@@ -288,16 +289,17 @@ def _check_accent(accent: Any, field: str) -> None:
 def _recording_accents(items: list[Any], accent: str | None) -> list[str | None]:
     """Each recording's accent: ``accent`` for (audio, text) pairs, the third item of (audio, text,
     accent) triples (all of one kind), each new accent checked before the long work."""
-    shapes = {len(r) if isinstance(r, (tuple, list)) else 0 for r in items}
-    if not shapes <= {2, 3} or len(shapes) != 1:
-        raise KnowbotError("recordings must all be (audio, text) pairs or all (audio, text, accent) triples",
-                           field="recordings")
-    if shapes == {2}:
+    shape = [len(r) if isinstance(r, (tuple, list)) else 0 for r in items]
+    for i, n in enumerate(shape):
+        if n not in (2, 3) or n != shape[0]:
+            raise KnowbotError(f"recording {i} has {n} items: recordings must all be (audio, text) pairs or all "
+                               "(audio, text, accent) triples", field="recordings")
+    if shape[0] == 2:
         return [accent] * len(items)
     own = [accent if r[2] is None else r[2] for r in items]
     seen: set[str | None] = {accent}
     for i, a in enumerate(own):
-        if a not in seen:
+        if not isinstance(a, str) or a not in seen:
             _check_accent(a, f"recordings[{i}].accent")
             seen.add(a)
     return own
@@ -340,16 +342,19 @@ def _transcripts(texts: Sequence[list[str]], accents: Sequence[str | None], ids:
 
     extra = {k.lower(): v for k, v in words.items()}
     pron, changed = _dictionary(set().union(*texts), voice, extra, accent)
+    own = {w for w, p in extra.items() if pron.get(w) == p}  # the speaker's pronunciations of unknown words
     variant: dict[tuple[str, str], str] = {}
+    alternatives: Counter[str] = Counter()
     token: dict[str | None, dict[str, str]] = {accent: {}}
     for a in dict.fromkeys(x for x in accents if x != accent):
         said = set().union(*(texts[k] for k, x in enumerate(accents) if x == a))
         token[a] = {}
-        for w, p in pronounce_many(sorted(said - extra.keys()), a).items():
+        for w, p in pronounce_many(sorted(said - own), a).items():
             if p == pron[w] or not all(ph in ARPABET for ph in p.split()):
                 continue
             if (w, p) not in variant:
-                variant[(w, p)] = f"{w}({sum(v == w for v, _ in variant) + 2})"
+                alternatives[w] += 1
+                variant[(w, p)] = f"{w}({alternatives[w] + 1})"
             token[a][w] = variant[(w, p)]
     lines = [f"<s> {' '.join(token[a].get(w, w) for w in ws)} </s> ({u})" for ws, a, u in zip(texts, accents, ids)]
     entries = sorted([*pron.items(), *((t, p) for (_, p), t in variant.items())])
@@ -588,6 +593,12 @@ def _flag(value: Any, name: str) -> bool:
     return value
 
 
+def _accents(value: Any) -> tuple[str, ...]:
+    if not isinstance(value, list) or not all(isinstance(a, str) for a in value):
+        raise ValueError(f"accents must be a list of voices, not {value!r}")
+    return tuple(value)
+
+
 def load_adapted(path: str | os.PathLike) -> AdaptedModel:
     """The manifest of an adaptation directory. \\raises KnowbotError when it is not one."""
     p = Path(path)
@@ -600,7 +611,7 @@ def load_adapted(path: str | os.PathLike) -> AdaptedModel:
                             None if d.get("accent_words") is None else int(d["accent_words"]),
                             _flag(d.get("denoised", False), "denoised"),
                             None if d.get("denoise_floor") is None else float(d["denoise_floor"]),
-                            tuple(str(a) for a in d.get("accents", ())))
+                            _accents(d.get("accents", [])))
     except FileNotFoundError:
         raise KnowbotError(f"not an adaptation (no {MANIFEST})", path=str(p)) from None
     except (OSError, ValueError, KeyError, TypeError) as e:

@@ -1031,7 +1031,7 @@ class Recognizer:
             manifest = load_adapted(model)
             if manifest.noise_db is None:
                 self.margin_weights, self.margin_offset = dict(ADAPTED_MARGIN_WEIGHTS), ADAPTED_MARGIN_OFFSET
-            elif manifest.accents:  # many speakers, for noise: the speaker-independent model
+            elif len(manifest.accents) > 1:  # many speakers, for noise: the speaker-independent model
                 self.margin_weights, self.margin_offset = dict(SI_NOISY_MARGIN_WEIGHTS), SI_NOISY_MARGIN_OFFSET
             else:  # adapted for noise: it will hear noise
                 self.margin_weights = dict(ADAPTED_NOISY_MARGIN_WEIGHTS)

@@ -68,7 +68,8 @@ def register(sub: Any, parser_class: type) -> None:
                           "speaker, for voices it has not heard")
     src.add_argument("--speaker-independent", action="store_true",
                      help="--voices of the speaker-independent model: espeak-ng's English accents other than "
-                          "en-us and en-gb, three variants each (18 speakers; about 5 min)")
+                          "en-us and en-gb, three variants each (18 speakers; about 5 min, 16 min with "
+                          "--noise-db)")
     src.add_argument("--recordings", metavar="RDIR", help="your recordings: RDIR/NAME.wav with RDIR/NAME.txt")
     src.add_argument("--prompts-list", action="store_true",
                      help="print the prompts to read, numbered (the names to record them under), and exit")
@@ -78,7 +79,8 @@ def register(sub: Any, parser_class: type) -> None:
     ad.add_argument("--prompts", metavar="FILE",
                     help="the prompts, one sentence a line (default: the 150 enrollment prompts)")
     ad.add_argument("--noise-db", type=float, metavar="SNR",
-                    help="with --voice: also adapt on noisy copies of every prompt, white noise at this SNR (dB)")
+                    help="with --voice or --voices: also adapt on noisy copies of every prompt, white noise at "
+                         "this SNR (dB)")
     ad.add_argument("--noise-copies", type=int, metavar="N",
                     help="with --noise-db: noisy copies of every prompt, each its own noise (default 6; "
                          "1 with --voices)")
@@ -282,6 +284,10 @@ def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voic
     passes = args.passes if args.passes is not None else NOISE_PASSES if noisy and args.method == "map" else 1
     try:
         accent = args.accent if args.accent is not None else args.voice  # several voices: no one accent
+        if args.voices and args.accent not in (None, "none"):
+            raise KnowbotError("--accent is for one speaker: each of --voices is aligned with its own accent, "
+                               "and the user gives theirs to the recogniser (knowbot listen --accent)",
+                               field="--accent")
         return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
                      passes=passes, noise_db=args.noise_db, accent=None if accent == "none" else accent,
                      denoise=args.denoise, progress=f"adapt {Path(args.out).name}")

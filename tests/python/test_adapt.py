@@ -290,6 +290,18 @@ def test_a_manifest_without_an_accent_has_none(tmp_path):
     (tmp_path / MANIFEST).write_text(json.dumps(doc))
     with pytest.raises(KnowbotError, match="damaged .*denoised must be true or false"):
         load_adapted(tmp_path)
+    doc["denoised"] = False
+    for accents, ok in ((["en-029", "en-gb-scotland"], True), ("en-029", False), ([3], False)):
+        doc["accents"] = accents
+        (tmp_path / MANIFEST).write_text(json.dumps(doc))
+        if ok:
+            assert load_adapted(tmp_path).accents == ("en-029", "en-gb-scotland")
+        else:
+            with pytest.raises(KnowbotError, match="damaged .*accents must be a list of voices"):
+                load_adapted(tmp_path)
+    del doc["accents"]  # made before several speakers could be given: none
+    (tmp_path / MANIFEST).write_text(json.dumps(doc))
+    assert load_adapted(tmp_path).accents == ()
 
 
 @needs_tools
@@ -598,8 +610,18 @@ def test_each_speaker_is_aligned_on_its_own_accents_pronunciations():
     assert pron[words1[1]] == gb and pron[words2[2]] == scot
     assert re.fullmatch(r"corridor\([23]\)", words1[1]) and {words1[1], words2[2]} == {"corridor(2)", "corridor(3)"}
     assert lines[3] == "<s> zibbo </s> (u003)"  # the speaker's own pronunciation, in every accent
-    assert [w for w, _ in entries] == sorted(w for w, _ in entries) and pron["zibbo"] == "Z IH B OW"
+    assert pron["zibbo"] == "Z IH B OW"
+    assert {w for line in lines for w in line.split()[1:-2]} <= pron.keys()  # every word said has its entry
     assert alternatives == sum("(" in w for w, _ in entries) == changed >= 2
+    # a pronunciation given for a dictionary word is unused (as _dictionary does): the accents still get theirs
+    lines2, entries2, _, _ = _transcripts(texts[:2], [None, "en-gb"], ["u0", "u1"], "en-us",
+                                          {"corridor": "K AO R IH D AO R"}, None)
+    assert dict(entries2)["corridor(2)"] == gb and lines2[1] == "<s> the corridor(2) </s> (u1)"
+    # two accents that say a word alike share its alternative
+    lines3, entries3, _, alternatives3 = _transcripts([["corridor"]] * 2, ["en-gb", "en-gb-x-rp"], ["u0", "u1"],
+                                                      "en-us", {}, None)
+    if pronounce("corridor", "en-gb-x-rp") == gb:
+        assert alternatives3 == 1 and lines3[0].split()[1] == lines3[1].split()[1] == "corridor(2)"
     # the model's own accent: its recordings on the dictionary of that accent, no alternative for them
     lines, entries, changed, alternatives = _transcripts(texts[:2], ["en-gb", "en-gb"], ["u0", "u1"], "en-us", {},
                                                          "en-gb")
@@ -619,15 +641,27 @@ def test_an_adaptation_on_several_speakers(tmp_path):
     assert m.accents == tuple(v.split("+")[0] for v in voices) == load_adapted(tmp_path / "si").accents
     assert m.accent_words > 0  # words those accents say otherwise than the dictionary
     assert Recognizer(model=tmp_path / "si").accent is None  # the user's accent is the user's to give
+    from knowbot.language import speech
+
+    # clean, the adapted models' margin serves it
+    assert Recognizer(model=tmp_path / "si").margin_offset == speech.ADAPTED_MARGIN_OFFSET
+    # one speaker given as triples, for noise: a speaker's model, with the margin of those
+    one = adapt([(x, t, "en-gb") for x, t, _ in recs[:6]], tmp_path / "one", noise_db=10, progress=False)
+    assert one.accents == ("en-gb",)
+    assert Recognizer(model=tmp_path / "one").margin_offset == speech.ADAPTED_NOISY_MARGIN_OFFSET
 
 
 @needs_tools
 @needs_espeak
 def test_bad_recordings_of_several_speakers(tmp_path, speak):
     a = speak(PROMPTS[0])
-    with pytest.raises(KnowbotError, match="all be .audio, text. pairs or all .audio, text, accent. triples") as e:
+    with pytest.raises(KnowbotError, match="recording 1 has 3 items: recordings must all be .audio, text. pairs "
+                                           "or all .audio, text, accent. triples") as e:
         adapt([(a, PROMPTS[0]), (a, PROMPTS[0], "en-gb")], tmp_path / "m", progress=False)
     assert e.value.field == "recordings"
+    with pytest.raises(KnowbotError, match="not a voice name") as e:  # not even hashable
+        adapt([(a, PROMPTS[0], ["en-gb"])], tmp_path / "m", progress=False)
+    assert e.value.field == "recordings[0].accent"
     with pytest.raises(KnowbotError, match="accent 'xx-nowhere': .*voice does not exist") as e:
         adapt([(a, PROMPTS[0], "en-gb"), (a, PROMPTS[0], "xx-nowhere")], tmp_path / "m", progress=False)
     assert e.value.field == "recordings[1].accent"
@@ -648,6 +682,8 @@ def test_the_speaker_independent_speakers_are_not_the_test_voices():
         speaker_independent_voices(SI_ACCENTS)
     with pytest.raises(KnowbotError, match="per_accent must be 1..11, not 0"):
         speaker_independent_voices(per_accent=0)
+    with pytest.raises(KnowbotError, match="not an accent of the speaker-independent model: 'en-us'"):
+        speaker_independent_voices(("en-us",))
 
 
 @needs_tools
@@ -676,3 +712,7 @@ def test_cli_adapt_on_several_voices(tmp_path, capsys):
     with pytest.raises(SystemExit):  # one source of recordings
         main(["adapt", "-o", str(out), "--voices", "en-029+m2", "--voice", "en-us"])
     capsys.readouterr()
+    assert main(["adapt", "-o", str(tmp_path / "x"), "--prompts", str(prompts), "--voices", "en-029+m2",
+                 "en-gb-scotland+f2", "--accent", "en-gb"]) == 2
+    assert "--accent is for one speaker" in capsys.readouterr().err
+    assert not (tmp_path / "x").exists()
