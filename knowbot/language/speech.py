@@ -752,7 +752,8 @@ ADAPTED_NOISY_MARGIN_OFFSET = -28.6
 # grammar's dev sentences at 10 dB, ADAPTED_NOISY_MARGIN_* rejected 98.0 % of the out-of-grammar ones with
 # 5.0 % of the in-grammar ones (and 8.8 % of the rejection experiment's held-out in-grammar ones). Chosen
 # by ``tools/calibrate_rejection.py --model SI --noisy-model SI-10dB --noise-db 10 --grammars sample --set
-# 'accent="voice"' --max-false 0.02`` on those dev sentences, each voice with its accent: 96.0 % / 1.2 %.
+# 'accent="voice"' --max-false 0.02`` on those dev sentences, each voice with its accent: 96.0 % / 1.2 %
+# (on the held-out ones, ``knowbot experiments run rejection``: 95.8 % / 3.8 %).
 # Clean, the adapted margin serves it (99.0 % / 1.2 % and 91.7 % / 2.3 % on the two grammars' dev).
 SI_NOISY_MARGIN_WEIGHTS: dict[str, float] = {"score": 0.0, "glob": 0.5, "absorbed": 0.0, "words": 0.0,
                                              "worst": 0.5}
