@@ -244,15 +244,9 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                              "readings denoised (knowbot.language.denoise), as is what that model hears; each "
                              "reading aligned with the voice's own pronunciations (the accent's)")
             if speaker_independent and not missing:
-                from knowbot.experiments.speech import NOISE_PASSES, SI_NOISE_COPIES, speaker_independent_model, \
-                    speaker_independent_voices
+                from knowbot.experiments.speech import NOISE_PASSES, SI_NOISE_COPIES, speaker_independent_models
 
-                si_voices = speaker_independent_voices()
-                si = {None: speaker_independent_model(where / "speaker-independent", voices=si_voices,
-                                                      progress=f"speaker-independent model, {len(si_voices)} voices"),
-                      10: speaker_independent_model(where / "speaker-independent-10dB", voices=si_voices, noise_db=10,
-                                                    progress=f"speaker-independent model, {len(si_voices)} voices, "
-                                                             f"clean + {SI_NOISE_COPIES} x 10 dB")}
+                si_voices, si = speaker_independent_models(where)
                 conditions += [(voice, noise, si[noise], "speaker-independent")
                                for noise in (None, 10) for voice in ("en-us", "en-gb")]
                 notes.append("speaker-independent: pocketsphinx's model MAP-adapted (knowbot.language.adapt) on the 150 "

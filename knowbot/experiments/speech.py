@@ -314,6 +314,17 @@ def speaker_independent_model(out_dir: str | Path, *, voices: Sequence[str] | No
     return Path(out_dir)
 
 
+def speaker_independent_models(where: Path, noise_db: float = 10) -> tuple[list[str], dict[float | None, Path]]:
+    """The experiments' speaker-independent models, clean and for ``noise_db``, made in ``where``
+    (``speaker-independent``, ``speaker-independent-10dB``): their speakers and {None: clean, noise_db: noisy}."""
+    voices = speaker_independent_voices()
+    title = f"speaker-independent model, {len(voices)} voices"
+    return voices, {None: speaker_independent_model(where / "speaker-independent", voices=voices, progress=title),
+                    noise_db: speaker_independent_model(where / f"speaker-independent-{noise_db:g}dB", voices=voices,
+                                                        noise_db=noise_db, progress=f"{title}, clean + "
+                                                        f"{SI_NOISE_COPIES} x {noise_db:g} dB")}
+
+
 def made_as_enrolled(model_dir: str | Path, voice: str, *, noise_db: float | None = None,
                      passes: int | None = None) -> bool:
     """Whether ``model_dir`` holds a model :func:`enrolled_model` would make now for ``voice`` (its
@@ -508,12 +519,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
                      "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; for the models adapted for noise "
                      "ADAPTED_NOISY_MARGIN_*)")
     if speaker_independent and not missing:
-        si_voices = speaker_independent_voices()
-        si = {None: speaker_independent_model(where / "speaker-independent", voices=si_voices,
-                                              progress=f"speaker-independent model, {len(si_voices)} voices"),
-              10: speaker_independent_model(where / "speaker-independent-10dB", voices=si_voices, noise_db=10,
-                                            progress=f"speaker-independent model, {len(si_voices)} voices, "
-                                                     f"clean + {SI_NOISE_COPIES} x 10 dB")}
+        si_voices, si = speaker_independent_models(where)
         models.append(("speaker-independent", {(v, n): {"model": si[n], "accent": v} for v in VOICES
                                                for n in (None, 10)}))
         notes.append(f"speaker-independent: pocketsphinx's model MAP-adapted on the enrollment prompts read by "
