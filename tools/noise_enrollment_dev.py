@@ -44,6 +44,10 @@ def main() -> int:
     ap.add_argument("--snr", default="10", help="the SNR in dB (default 10), or clean")
     ap.add_argument("--models", type=Path, default=Path("/tmp/knowbot-noise-enrollment"))
     ap.add_argument("--rebuild", action="store_true")
+    ap.add_argument("--base", type=Path, default=None,
+                    help="adapt this model (e.g. a speaker-independent model) instead of pocketsphinx's")
+    ap.add_argument("--dev", choices=("2,7", "all"), default="2,7",
+                    help="the dev commands: offsets 2 and 7 of every 10 (the default), or all but table-3.5's 0 and 5")
     ap.add_argument("--show", action="store_true", help="print every command not heard word for word")
     ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                     help="a Recognizer setting to recognise with (a JSON value), e.g. --set word_penalty=0.05")
@@ -54,7 +58,8 @@ def main() -> int:
         ap.error(f"--set takes KEY=VALUE with a JSON value, not {args.set}")
     commands = load_corpus()
     lexicon = corpus_lexicon(commands)
-    dev = [c for i, c in enumerate(commands) if i % 10 in (2, 7)]
+    offsets = (2, 7) if args.dev == "2,7" else (1, 2, 3, 4, 6, 7, 8, 9)
+    dev = [c for i, c in enumerate(commands) if i % 10 in offsets]
     grammars = {ctx: to_jsgf(lexicon, active_grammars([ctx] if ctx != "command" else []), name=ctx)
                 for ctx in sorted({c["context"] for c in dev})}
     refs = [" ".join(tokenize(c["text"])) for c in dev]
@@ -70,11 +75,12 @@ def main() -> int:
         if snr is not None:
             tests = [add_noise(x, snr, seed=TEST_NOISE_SEED + i) for i, x in enumerate(tests)]
         for n, p in runs:
-            d = args.models / ((f"{v}-clean" if snr is None else f"{v}-{snr:g}dB-x{n}") + ("" if p == 1 else f"-p{p}"))
+            d = args.models / ((f"{v}-clean" if snr is None else f"{v}-{snr:g}dB-x{n}") + ("" if p == 1 else f"-p{p}")
+                               + ("" if args.base is None else f"-from-{args.base.name}"))
             t0 = time.perf_counter()
             # a model made otherwise than the experiments make it now is made again
-            if args.rebuild or not made_as_enrolled(d, v, noise_db=snr, passes=p):
-                enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, progress=False)
+            if args.rebuild or not made_as_enrolled(d, v, noise_db=snr, passes=p, base=args.base):
+                enrolled_model(v, d, noise_db=snr, copies=max(n, 1), passes=p, base=args.base, progress=False)
             made = time.perf_counter() - t0
             rec = Recognizer(dict(grammars), model=d,
                              **{k: (v if k == "accent" and x == "voice" else x) for k, x in settings.items()})

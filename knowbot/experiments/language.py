@@ -168,12 +168,16 @@ THESIS_3_5 = {"WER": 0.258, "action F1": 84.82, "full command F1": 71.51}
 
 @register("table-3.5", "Table 3.5: action and full command recognition on text and on speech")
 def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int | None = None,
-              speech_every: int = 5, adapted: bool = True, speaker_independent: bool = True) -> ExperimentResult:
+              speech_every: int = 5, adapted: bool = True, speaker_independent: bool = True,
+              adapted_from_si: bool = True) -> ExperimentResult:
     """Action and full command recognition (thesis Table 3.5) on the corpus's text and on speech: every
     ``speech_every``-th command synthesised by espeak-ng (en-us, en-gb; clean, 10 dB), recognised with
     pocketsphinx's model, with ``adapted`` with the voice's speaker-adapted model, and with
     ``speaker_independent`` with the speaker-independent model (adapted to espeak-ng's other English
-    voices, never to the voice it hears: :func:`knowbot.experiments.speech.speaker_independent_model`)."""
+    voices, never to the voice it hears: :func:`knowbot.experiments.speech.speaker_independent_model`),
+    and with ``adapted_from_si`` with the speaker-independent model adapted to the voice on its
+    enrollment (:func:`knowbot.experiments.speech.experiment_models`, which reuses the models a run
+    with the same ``out`` left in ``out/enrolled``)."""
     import tempfile
 
     from knowbot.language.grammar import active_grammars
@@ -224,38 +228,39 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
             missing = tools_missing()
             tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
             where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
-            if (adapted or speaker_independent) and missing:
+            kinds = [k for k, on in (("adapted", adapted), ("speaker-independent", speaker_independent),
+                                     ("adapted from speaker-independent", adapted_from_si)) if on]
+            if kinds and missing:
                 notes.append("adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
-            elif adapted:
-                from knowbot.experiments.speech import NOISE_COPIES, NOISE_PASSES, enrolled_model
+            elif kinds:
+                from knowbot.experiments.speech import (NOISE_COPIES, NOISE_PASSES, SI_NOISE_COPIES,
+                                                        experiment_models)
 
-                for voice in ("en-us", "en-gb"):
-                    conditions.append((voice, None, enrolled_model(voice, where / voice,
-                                                                   progress=f"enrollment {voice}"), "adapted"))
-                for voice in ("en-us", "en-gb"):
-                    conditions.append((voice, 10, enrolled_model(
-                        voice, where / f"{voice}-10dB", noise_db=10,
-                        progress=f"enrollment {voice}, clean + {NOISE_COPIES} x 10 dB"), "adapted"))
-                notes.append("adapted: pocketsphinx's model MAP-adapted to the voice (knowbot.language.adapt) on the 150 "
-                             "enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus command), read "
-                             "clean for the clean rows; for the noisy rows each reading also heard with "
-                             f"{NOISE_COPIES} draws of noise at 10 dB SNR (other seeds than the tests'), adapted in "
-                             f"{NOISE_PASSES} passes (the second aligns with the first's model), the noisy "
-                             "readings denoised (knowbot.language.denoise), as is what that model hears; each "
-                             "reading aligned with the voice's own pronunciations (the accent's)")
-            if speaker_independent and not missing:
-                from knowbot.experiments.speech import NOISE_PASSES, SI_NOISE_COPIES, speaker_independent_models
-
-                si_voices, si = speaker_independent_models(where)
-                conditions += [(voice, noise, si[noise], "speaker-independent")
+                models, si_voices = experiment_models(where, kinds)
+                conditions += [(voice, noise, models[kind][(voice, noise)], kind) for kind in kinds
                                for noise in (None, 10) for voice in ("en-us", "en-gb")]
-                notes.append("speaker-independent: pocketsphinx's model MAP-adapted (knowbot.language.adapt) on the 150 "
-                             f"enrollment prompts read by {len(si_voices)} other espeak-ng speakers "
-                             f"({', '.join(si_voices)}: espeak-ng's other English accents, each in voice variants; "
-                             "never en-us or en-gb, never the default variant the test voices speak with), each "
-                             "reading aligned with its accent's pronunciations; for the noisy rows each reading "
-                             f"also heard with {SI_NOISE_COPIES} draw(s) of noise at 10 dB, denoised, in "
-                             f"{NOISE_PASSES} passes: a model that has never heard the voice it is tested on")
+                enrollment = ("the 150 enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus "
+                              "command), read clean for the clean rows; for the noisy rows each reading also heard "
+                              f"with {NOISE_COPIES} draws of noise at 10 dB SNR (other seeds than the tests'), "
+                              f"adapted in {NOISE_PASSES} passes (the second aligns with the first's model), the "
+                              "noisy readings denoised (knowbot.language.denoise), as is what that model hears; "
+                              "each reading aligned with the voice's own pronunciations (the accent's)")
+                if adapted:
+                    notes.append("adapted: pocketsphinx's model MAP-adapted to the voice (knowbot.language.adapt) on "
+                                 + enrollment)
+                if si_voices:
+                    notes.append("speaker-independent: pocketsphinx's model MAP-adapted (knowbot.language.adapt) on "
+                                 f"the 150 enrollment prompts read by {len(si_voices)} other espeak-ng speakers "
+                                 f"({', '.join(si_voices)}: espeak-ng's other English accents, each in voice "
+                                 "variants; never en-us or en-gb, never the default variant the test voices speak "
+                                 "with), each reading aligned with its accent's pronunciations; for the noisy rows "
+                                 f"each reading also heard with {SI_NOISE_COPIES} draw(s) of noise at 10 dB, "
+                                 f"denoised, in {NOISE_PASSES} passes: a model that has never heard the voice it "
+                                 "is tested on" + ("" if speaker_independent else " (the base of the rows below)"))
+                if adapted_from_si:
+                    notes.append("adapted from speaker-independent: the speaker-independent model (the clean one for "
+                                 "the clean rows, the one for noise for the noisy rows) MAP-adapted to the voice on "
+                                 + enrollment)
             with tmp:
                 for voice, noise, model, kind in conditions:
                     rec = Recognizer(grammars, accent=voice, **({"model": model} if model is not None else {}))

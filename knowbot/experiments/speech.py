@@ -229,18 +229,21 @@ def enrollment_recordings(voice: str, prompts: Sequence[str] | None = None,
 
 def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = None,
                    prompts: Sequence[str] | None = None, copies: int = NOISE_COPIES,
-                   passes: int | None = None, progress: bool | str = True) -> Path:
+                   passes: int | None = None, base: str | Path | None = None,
+                   progress: bool | str = True) -> Path:
     """An acoustic model adapted (MAP) to espeak-ng's ``voice`` on :func:`enrollment_recordings`,
     written to ``out_dir`` (replaced), in ``passes`` passes (:data:`NOISE_PASSES` with ``noise_db``,
     else 1), with the voice as its accent (``Recognizer`` takes its pronunciations); with ``noise_db``
-    the recordings are denoised (``adapt``'s default), and so is what a recogniser on it hears. Returns
-    the directory, for ``Recognizer(model=...)``."""
+    the recordings are denoised (``adapt``'s default), and so is what a recogniser on it hears. ``base``:
+    the model to adapt (pocketsphinx's by default; a :func:`speaker_independent_model` gives a model
+    adapted to the voice from one adapted to synthetic speech). Returns the directory, for
+    ``Recognizer(model=...)``."""
     from knowbot.language.adapt import adapt
 
     if passes is None:
         passes = NOISE_PASSES if noise_db is not None else 1
     adapt(list(enrollment_recordings(voice, prompts, noise_db, copies=copies)), out_dir, voice=voice,
-          overwrite=True, passes=passes, noise_db=noise_db, accent=voice, progress=progress)
+          overwrite=True, passes=passes, noise_db=noise_db, accent=voice, base=base, progress=progress)
     return Path(out_dir)
 
 
@@ -314,21 +317,105 @@ def speaker_independent_model(out_dir: str | Path, *, voices: Sequence[str] | No
     return Path(out_dir)
 
 
-def speaker_independent_models(where: Path, noise_db: float = 10) -> tuple[list[str], dict[float | None, Path]]:
-    """The experiments' speaker-independent models, clean and for ``noise_db``, made in ``where``
-    (``speaker-independent``, ``speaker-independent-10dB``): their speakers and {None: clean, noise_db: noisy}."""
-    voices = speaker_independent_voices()
-    title = f"speaker-independent model, {len(voices)} voices"
-    return voices, {None: speaker_independent_model(where / "speaker-independent", voices=voices, progress=title),
-                    noise_db: speaker_independent_model(where / f"speaker-independent-{noise_db:g}dB", voices=voices,
-                                                        noise_db=noise_db, progress=f"{title}, clean + "
-                                                        f"{SI_NOISE_COPIES} x {noise_db:g} dB")}
+EXPERIMENT_NOISE_DB = 10.0
+"""The SNR (dB) of the experiments' noisy rows, and of the noise their models are adapted for."""
+
+MODEL_KINDS = ("adapted", "speaker-independent", "adapted from speaker-independent")
+"""The experiments' adapted models (:func:`experiment_models`): each test voice's own (pocketsphinx's model
+adapted on its enrollment), the speaker-independent one (other synthetic speakers), and each voice's
+adapted from the speaker-independent one (its enrollment on top of the many speakers)."""
+
+
+def _made_as(model_dir: Path, **want: Any) -> bool:
+    """Whether ``model_dir`` holds an adaptation whose manifest has the ``want`` fields."""
+    from knowbot.language.adapt import MANIFEST, load_adapted
+
+    if not (model_dir / MANIFEST).is_file():
+        return False
+    try:
+        m = load_adapted(model_dir)
+    except KnowbotError:
+        return False
+    return all(getattr(m, k) == v for k, v in want.items())
+
+
+def experiment_models(where: str | Path, kinds: Sequence[str] = MODEL_KINDS, *,
+                      voices: Sequence[str] = VOICES, noise_db: float = EXPERIMENT_NOISE_DB,
+                      reuse: bool = True) -> tuple[dict[str, dict[tuple[str, float | None], Path]], list[str]]:
+    """The adapted models the speech experiments compare, made in ``where``: for each of ``kinds``
+    (:data:`MODEL_KINDS`) {(voice, None): the model for clean speech, (voice, noise_db): the model
+    adapted for noise}, and the speaker-independent model's speakers (empty without it).
+
+    - ``"adapted"``: :func:`enrolled_model` of each voice (``where/VOICE``, ``where/VOICE-10dB``);
+    - ``"speaker-independent"``: :func:`speaker_independent_model`, one for every voice
+      (``where/speaker-independent``, ``where/speaker-independent-10dB``);
+    - ``"adapted from speaker-independent"``: :func:`enrolled_model` of each voice with the
+      speaker-independent model as its base, the clean one for clean speech and the one for noise for
+      noise (``where/VOICE-from-si``, ``where/VOICE-10dB-from-si``).
+
+    With ``reuse`` a model already in ``where`` whose manifest says it was made so (its speakers'
+    accents, utterances, noise, passes, denoising, base) is taken as it is, so a second experiment with
+    the same ``--out`` does not make them again; a model adapted from one made again is made again."""
+    from knowbot.language.adapt import enrollment_prompts
+    from knowbot.language.denoise import ADAPTED_GAIN_FLOOR
+
+    unknown = [k for k in kinds if k not in MODEL_KINDS]
+    if unknown:
+        raise KnowbotError(f"not a kind of model: {unknown[0]!r} (they are {', '.join(MODEL_KINDS)})", field="kinds")
+    where = Path(where)
+    n_prompts = len(enrollment_prompts())
+    noises: tuple[float | None, ...] = (None, float(noise_db))
+    tag = {None: "", float(noise_db): f"-{noise_db:g}dB"}
+
+    def expected(noise: float | None, utterances: int, **more: Any) -> dict[str, Any]:
+        return {"noise_db": noise, "passes": NOISE_PASSES if noise is not None else 1,
+                "denoised": noise is not None, "denoise_floor": ADAPTED_GAIN_FLOOR if noise is not None else None,
+                "utterances": utterances, **more}
+
+    made: set[Path] = set()
+
+    def enrolled(voice: str, noise: float | None, d: Path, base: Path | None) -> Path:
+        copies = NOISE_COPIES if noise is not None else 0
+        base_name = "default" if base is None else str(base.resolve())
+        if reuse and base not in made and _made_as(d, **expected(noise, n_prompts * (1 + copies), accent=voice,
+                                                                 accents=(), base=base_name)):
+            return d
+        made.add(d)
+        what = f"enrollment {voice}" + ("" if base is None else " on the speaker-independent model") \
+            + ("" if noise is None else f", clean + {NOISE_COPIES} x {noise:g} dB")
+        return enrolled_model(voice, d, noise_db=noise, copies=NOISE_COPIES, base=base, progress=what)
+
+    out: dict[str, dict[tuple[str, float | None], Path]] = {}
+    si_voices: list[str] = []
+    if "adapted" in kinds:
+        out["adapted"] = {(v, n): enrolled(v, n, where / f"{v}{tag[n]}", None) for n in noises for v in voices}
+    if "speaker-independent" in kinds or "adapted from speaker-independent" in kinds:
+        si_voices = speaker_independent_voices()
+        accents = tuple(dict.fromkeys(v.split("+")[0] for v in si_voices))
+        title = f"speaker-independent model, {len(si_voices)} voices"
+        si: dict[float | None, Path] = {}
+        for n in noises:
+            d = where / f"speaker-independent{tag[n]}"
+            copies = SI_NOISE_COPIES if n is not None else 0
+            if not (reuse and _made_as(d, **expected(n, len(si_voices) * n_prompts * (1 + copies), accent=None,
+                                                     accents=accents, base="default"))):
+                made.add(d)
+                speaker_independent_model(d, voices=si_voices, noise_db=n, copies=SI_NOISE_COPIES, progress=title + (
+                    "" if n is None else f", clean + {SI_NOISE_COPIES} x {n:g} dB"))
+            si[n] = d
+        if "speaker-independent" in kinds:
+            out["speaker-independent"] = {(v, n): si[n] for n in noises for v in voices}
+        if "adapted from speaker-independent" in kinds:
+            out["adapted from speaker-independent"] = {(v, n): enrolled(v, n, where / f"{v}{tag[n]}-from-si", si[n])
+                                                       for n in noises for v in voices}
+    return out, si_voices
 
 
 def made_as_enrolled(model_dir: str | Path, voice: str, *, noise_db: float | None = None,
-                     passes: int | None = None) -> bool:
+                     passes: int | None = None, base: str | Path | None = None) -> bool:
     """Whether ``model_dir`` holds a model :func:`enrolled_model` would make now for ``voice`` (its
-    accent, aligned with it, denoised when noisy, its passes): the dev tools reuse only such cached models."""
+    accent, aligned with it, denoised when noisy, its passes, from ``base``): the dev tools reuse only
+    such cached models."""
     from knowbot.language.adapt import MANIFEST, load_adapted
 
     if not (Path(model_dir) / MANIFEST).is_file():
@@ -341,7 +428,7 @@ def made_as_enrolled(model_dir: str | Path, voice: str, *, noise_db: float | Non
     noisy = noise_db is not None
     return (m.accent, m.noise_db, m.passes, m.denoised, m.denoise_floor) == \
         (voice, noise_db, passes, noisy, ADAPTED_GAIN_FLOOR if noisy else None) and m.accent_words is not None \
-        and not m.accents
+        and not m.accents and m.base == ("default" if base is None else str(Path(base).resolve()))
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -462,13 +549,16 @@ def _block(cases: list[_Case], grammar: str, model: str, rows: list[dict[str, An
 
 @register("rejection", "Out-of-grammar rejection on espeak-ng speech: OOG rejected vs in-grammar wrongly rejected")
 def rejection(data: Path, out: Path | None, *, adapted: bool = True,
-              speaker_independent: bool = True) -> ExperimentResult:
+              speaker_independent: bool = True, adapted_from_si: bool = True) -> ExperimentResult:
     """The held-out sentences of ``speech_rejection.yaml`` on its sample grammar (clean and 10 dB) and
     on the language package's command grammar (clean), with pocketsphinx's model, with ``adapted``
     with each voice's speaker-adapted model (:func:`enrolled_model`: the enrollment prompts read clean,
     for clean speech; clean plus ``NOISE_COPIES`` copies at 10 dB in ``NOISE_PASSES`` passes, for noisy
     speech), and with ``speaker_independent`` with the model adapted to other synthetic speakers
-    (:func:`speaker_independent_model`, clean and for noise), which never heard the test voices."""
+    (:func:`speaker_independent_model`, clean and for noise), which never heard the test voices, and
+    with ``adapted_from_si`` with that model adapted to each voice on its enrollment
+    (:func:`experiment_models`, which reuses the models a run with the same ``out`` left in
+    ``out/enrolled``)."""
     import tempfile
 
     from knowbot.language.adapt import tools_missing
@@ -502,32 +592,34 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
     missing = tools_missing()
     tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
     where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
-    if (adapted or speaker_independent) and missing:
+    kinds = [k for k, on in (("adapted", adapted), ("speaker-independent", speaker_independent),
+                             ("adapted from speaker-independent", adapted_from_si)) if on]
+    if kinds and missing:
         notes.append("adapted rows left out: no " + ", ".join(missing) + " (Debian packages)")
-    elif adapted:
-        clean = {v: enrolled_model(v, where / v, progress=f"enrollment {v}") for v in VOICES}
-        noisy = {v: enrolled_model(v, where / f"{v}-10dB", noise_db=10, progress=f"enrollment {v}, clean + {NOISE_COPIES} x 10 dB")
-                 for v in VOICES}
-        models.append(("adapted", {**{(v, None): {"model": clean[v]} for v in VOICES},
-                                   **{(v, 10): {"model": noisy[v]} for v in VOICES}}))
-        notes.append("adapted: MAP adaptation of pocketsphinx's model to each voice on the 150 enrollment prompts "
-                     "(knowbot/language/data/enrollment.txt), read clean for the clean rows; for the noisy rows each "
-                     f"reading also heard with {NOISE_COPIES} draws of noise at 10 dB (other seeds than the tests'), "
-                     f"adapted in {NOISE_PASSES} passes, the noisy readings denoised (knowbot.language.denoise), as "
-                     "is what that model hears; each reading aligned with the voice's own pronunciations; "
-                     "the margin is the adapted models' "
-                     "(ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; for the models adapted for noise "
-                     "ADAPTED_NOISY_MARGIN_*)")
-    if speaker_independent and not missing:
-        si_voices, si = speaker_independent_models(where)
-        models.append(("speaker-independent", {(v, n): {"model": si[n], "accent": v} for v in VOICES
-                                               for n in (None, 10)}))
-        notes.append(f"speaker-independent: pocketsphinx's model MAP-adapted on the enrollment prompts read by "
-                     f"{len(si_voices)} other espeak-ng speakers ({', '.join(si_voices)}; never a test voice), each "
-                     "reading aligned with its accent's pronunciations; for noise each reading also heard with "
-                     f"{SI_NOISE_COPIES} draw(s) at 10 dB, denoised, in {NOISE_PASSES} passes; each test voice is "
-                     "recognised with its accent, with the adapted models' clean margin (ADAPTED_MARGIN_*) and, "
-                     "for noise, a margin of its own (SI_NOISY_MARGIN_*)")
+    elif kinds:
+        made, si_voices = experiment_models(where, kinds)
+        for kind in kinds:  # every voice with its accent (an enrolled model has it already)
+            models.append((kind, {(v, n): {"model": made[kind][(v, n)], "accent": v} for v in VOICES
+                                  for n in (None, EXPERIMENT_NOISE_DB)}))
+        enrollment = ("the 150 enrollment prompts (knowbot/language/data/enrollment.txt), read clean for the clean "
+                      f"rows; for the noisy rows each reading also heard with {NOISE_COPIES} draws of noise at 10 dB "
+                      f"(other seeds than the tests'), adapted in {NOISE_PASSES} passes, the noisy readings denoised "
+                      "(knowbot.language.denoise), as is what that model hears; each reading aligned with the "
+                      "voice's own pronunciations")
+        if adapted:
+            notes.append("adapted: MAP adaptation of pocketsphinx's model to each voice on " + enrollment + "; the "
+                         "margin is the adapted models' (ADAPTED_MARGIN_WEIGHTS, ADAPTED_MARGIN_OFFSET; for the "
+                         "models adapted for noise ADAPTED_NOISY_MARGIN_*)")
+        if si_voices:
+            notes.append(f"speaker-independent: pocketsphinx's model MAP-adapted on the enrollment prompts read by "
+                         f"{len(si_voices)} other espeak-ng speakers ({', '.join(si_voices)}; never a test voice), "
+                         "each reading aligned with its accent's pronunciations; for noise each reading also heard "
+                         f"with {SI_NOISE_COPIES} draw(s) at 10 dB, denoised, in {NOISE_PASSES} passes; each test "
+                         "voice is recognised with its accent, with the adapted models' clean margin "
+                         "(ADAPTED_MARGIN_*) and, for noise, a margin of its own (SI_NOISY_MARGIN_*)")
+        if adapted_from_si:
+            notes.append("adapted from speaker-independent: the speaker-independent model (clean, or the one for "
+                         "noise) MAP-adapted to each voice on " + enrollment + "; the adapted models' margins")
     t_cpu = {"sample": 0.0, "command": 0.0}
     t_audio = {"sample": 0.0, "command": 0.0}
     dropped_all: dict[str, list[str]] = {}

@@ -393,7 +393,10 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
             the manifest).
         out: the directory to write (it must not exist unless ``overwrite``).
         method: ``"map"`` (a whole adapted model) or ``"mllr"`` (a transform of the base model).
-        base: the model to adapt (pocketsphinx's US English model by default).
+        base: the model to adapt (pocketsphinx's US English model by default): a model directory, e.g. a
+            MAP adaptation (the speaker-independent model,
+            :func:`knowbot.experiments.speech.speaker_independent_model`, adapted further to one speaker);
+            not an MLLR adaptation (a transform, no model of its own).
         voice: espeak-ng voice whose letter-to-sound rules pronounce words the dictionary lacks.
         passes: MAP only: alignment and re-estimation passes. The first aligns the recordings with the
             base model; each further pass aligns them again with the model the pass before made, and
@@ -449,8 +452,13 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
     if accent is not None:
         _check_accent(accent, "accent")
     base_dir = Path(base) if base is not None else default_model()
+    if (base_dir / "mllr_matrix").is_file() and not (base_dir / "means").is_file():
+        raise KnowbotError("an MLLR adaptation (a transform of another model, no model of its own) cannot be "
+                           "adapted further: adapt its base model, or a MAP adaptation", path=str(base_dir))
     _check_model(base_dir)
     out_dir = Path(out)
+    if out_dir.exists() and out_dir.resolve() == base_dir.resolve():
+        raise KnowbotError("is the base model too: write the adaptation to another directory", path=str(out_dir))
     if out_dir.exists() and not (out_dir.is_dir() and (overwrite or not any(out_dir.iterdir()))):
         raise KnowbotError("already exists: choose another directory or overwrite", path=str(out_dir))
     if out_dir.is_dir() and overwrite and any(out_dir.iterdir()) and not (out_dir / MANIFEST).is_file():

@@ -74,6 +74,9 @@ def register(sub: Any, parser_class: type) -> None:
     src.add_argument("--prompts-list", action="store_true",
                      help="print the prompts to read, numbered (the names to record them under), and exit")
     ad.add_argument("-o", "--out", metavar="DIR", help="the model directory to write")
+    ad.add_argument("--base", metavar="MODEL",
+                    help="the model to adapt (default: pocketsphinx's US English model), e.g. a speaker-independent "
+                         "model made with --speaker-independent: your enrollment on top of many speakers")
     ad.add_argument("--method", choices=("map", "mllr"), default="map",
                     help="map: a whole adapted model (default); mllr: one transform of the base model's means")
     ad.add_argument("--prompts", metavar="FILE",
@@ -225,6 +228,7 @@ def _adapt(args: argparse.Namespace) -> int:
         for opt, given in (("-o", args.out), ("--noise-db", args.noise_db is not None),
                            ("--noise-copies", args.noise_copies is not None), ("--passes", args.passes is not None),
                            ("--accent", args.accent is not None), ("--overwrite", args.overwrite),
+                           ("--base", args.base is not None),
                            ("--denoise", args.denoise is not None)):
             if given:
                 raise KnowbotError(f"{opt} is not for --prompts-list", field=opt)
@@ -288,7 +292,7 @@ def _run_adapt(recordings: Any, names: list[str], args: argparse.Namespace, voic
             raise KnowbotError("--accent is for one speaker: each of --voices is aligned with its own accent, "
                                "and the user gives theirs to the recogniser (knowbot listen --accent)",
                                field="--accent")
-        return adapt(recordings, args.out, method=args.method, voice=voice, overwrite=args.overwrite,
+        return adapt(recordings, args.out, method=args.method, base=args.base, voice=voice, overwrite=args.overwrite,
                      passes=passes, noise_db=args.noise_db, accent=None if accent == "none" else accent,
                      denoise=args.denoise, progress=f"adapt {Path(args.out).name}")
     except KnowbotError as e:  # adapt() names a recording by its index: say which one it is

@@ -571,6 +571,40 @@ def test_cli_adapt_and_listen(tmp_path, capsys, speak):
     assert "no such acoustic model or adaptation directory" in capsys.readouterr().err
 
 
+@needs_tools
+def test_cli_adapt_on_another_base(tmp_path, capsys, gb_model):
+    """--base: one speaker's enrollment on top of another adaptation (as on the speaker-independent model);
+    an MLLR adaptation or the output directory itself is no base."""
+    prompts = tmp_path / "prompts.txt"
+    prompts.write_text("\n".join(PROMPTS[80:86]) + "\n")
+    base, _ = gb_model
+    out = tmp_path / "on-base"
+    assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts), "--base", str(base),
+                 "--json"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert (doc["base"], doc["accent"], doc["aligned"]) == (str(base.resolve()), "en-us", 6)
+    # the prior is the base's: the result differs from the base and from pocketsphinx's model adapted so
+    plain = tmp_path / "plain"
+    assert main(["adapt", "-o", str(plain), "--voice", "en-us", "--prompts", str(prompts)]) == 0
+    capsys.readouterr()
+    means = {d: (d / "means").read_bytes() for d in (base, out, plain)}
+    assert len(set(means.values())) == 3
+    mllr = tmp_path / "mllr"
+    mllr.mkdir()
+    (mllr / "mllr_matrix").write_text("1\n")
+    for b, problem in ((mllr, "an MLLR adaptation (a transform of another model, no model of its own) cannot be "
+                              "adapted further"),
+                       (out, "is the base model too"),
+                       (tmp_path / "none", "not an acoustic model directory")):
+        assert main(["adapt", "-o", str(out), "--voice", "en-us", "--prompts", str(prompts), "--base", str(b),
+                     "--overwrite"]) == 2
+        err = capsys.readouterr().err
+        assert problem in err and str(b) in err, err
+    assert json.loads((out / MANIFEST).read_text()) == doc  # the failed runs left it as it was
+    assert main(["adapt", "--prompts-list", "--base", str(base)]) == 2
+    assert "--base is not for --prompts-list" in capsys.readouterr().err
+
+
 @needs_espeak
 def test_noisy_enrollment_hears_each_reading_with_several_noises():
     from knowbot.experiments.speech import NOISE_COPIES, enrollment_recordings, speech_level

@@ -188,8 +188,10 @@ def test_table_3_5_speech_lists_what_it_misheard(tmp_path):
 
 
 def test_table_3_5_speaker_independent_rows(tmp_path, monkeypatch):
-    """The speaker-independent rows: a model adapted on other voices (here two, on 8 prompts, to keep it
-    quick), clean and for noise, each test voice heard with it and its accent."""
+    """The speaker-independent rows: a model adapted on other voices (here two, on 8 prompts, one noisy
+    copy, to keep it quick), clean and for noise, each test voice heard with it and its accent; then the
+    rows of that model adapted to each voice; a second run with the same ``out`` reuses every model,
+    and makes again only what a changed model was the base of."""
     import knowbot.experiments.speech as sp
     import knowbot.language.adapt as ad
     from knowbot.experiments.language import table_3_5
@@ -200,14 +202,32 @@ def test_table_3_5_speaker_independent_rows(tmp_path, monkeypatch):
     prompts = ad.enrollment_prompts()[:8]
     monkeypatch.setattr(ad, "enrollment_prompts", lambda path=None: prompts)
     monkeypatch.setattr(sp, "speaker_independent_voices", lambda *a, **k: ["en-029+m2", "en-gb-scotland+f2"])
+    monkeypatch.setattr(sp, "NOISE_COPIES", 1)
     r = table_3_5(tmp_path, tmp_path, limit=20, speech_every=10, adapted=False)  # 2 commands
     rows = [row["input"] for row in r.rows if row["input"].startswith("speech")]
-    assert rows[4:] == [f"speech {v} {n}, speaker-independent" for n in ("clean", "10 dB SNR") for v in ("en-us", "en-gb")]
+    assert rows[4:] == [f"speech {v} {n}, {kind}" for kind in ("speaker-independent", "adapted from speaker-independent")
+                        for n in ("clean", "10 dB SNR") for v in ("en-us", "en-gb")]
+    where = tmp_path / "enrolled"
     for noise, d in ((None, "speaker-independent"), (10.0, "speaker-independent-10dB")):
-        m = ad.load_adapted(tmp_path / "enrolled" / d)
+        m = ad.load_adapted(where / d)
         assert (m.accent, m.accents, m.noise_db, m.utterances) == \
             (None, ("en-029", "en-gb-scotland"), noise, 16 if noise is None else 32)
+        for v in ("en-us", "en-gb"):  # each voice's enrollment on top of it
+            a = ad.load_adapted(where / f"{v}{'' if noise is None else '-10dB'}-from-si")
+            assert (a.base, a.accent, a.accents, a.noise_db, a.utterances) == \
+                (str((where / d).resolve()), v, (), noise, 8 if noise is None else 16)
+    assert not (where / "en-us").exists()  # adapted=False: no model adapted from pocketsphinx's
     assert any("en-029+m2, en-gb-scotland+f2" in n and "never en-us or en-gb" in n for n in r.notes)
+    assert any(n.startswith("adapted from speaker-independent: ") for n in r.notes)
+
+    created = {p.name: ad.load_adapted(p).created for p in where.iterdir()}
+    import shutil
+
+    shutil.rmtree(where / "speaker-independent")  # made again, and so are the models adapted from it
+    r2 = table_3_5(tmp_path, tmp_path, limit=20, speech_every=10, adapted=False)
+    again = {p.name for p in where.iterdir() if ad.load_adapted(p).created != created[p.name]}
+    assert again == {"speaker-independent", "en-us-from-si", "en-gb-from-si"}
+    assert [row["input"] for row in r2.rows] == [row["input"] for row in r.rows]
 
 
 def test_generalises_to_blind_commands(p):

@@ -595,3 +595,40 @@ def test_loud_frames_follow_each_frames_mean_square():
         for n in (len(x) // 160 + 1, len(x) // 160 + 4, max(1, len(x) // 160 - 2)):
             assert np.array_equal(_loud_frames(x, n), by_frame(x, n)), (len(x), n)
     assert _loud_frames(burst, 101)[40:50].all() and not _loud_frames(burst, 101)[:20].any()
+
+
+@needs_espeak
+def test_rejection_experiment_has_a_block_for_every_model(tmp_path, monkeypatch):
+    """The rejection experiment on a few sentences with small adaptations (8 prompts, two speakers for
+    the speaker-independent model, one noisy copy): rows for pocketsphinx's model and for each adapted
+    one, clean and at 10 dB on the sample grammar, clean on the command grammar; the models adapted from
+    the speaker-independent one have it as their base."""
+    import knowbot.experiments.language as lang
+    import knowbot.experiments.speech as sp
+    import knowbot.language.adapt as ad
+
+    if ad.tools_missing():
+        pytest.skip("needs SphinxTrain's tools (make deps)")
+    sentences = sp.load_sentences()
+    small = {"grammar": sentences["grammar"],
+             "test": {"in_grammar": sentences["test"]["in_grammar"][:2],
+                      "out_of_grammar": {k: v[:1] for k, v in sentences["test"]["out_of_grammar"].items()}}}
+    monkeypatch.setattr(sp, "load_sentences", lambda path=None: small)
+    corpus = lang.load_corpus()
+    monkeypatch.setattr(lang, "load_corpus", lambda path=None: [c for c in corpus if c["context"] == "command"][:2])
+    prompts = ad.enrollment_prompts()[:8]
+    monkeypatch.setattr(ad, "enrollment_prompts", lambda path=None: prompts)
+    monkeypatch.setattr(sp, "speaker_independent_voices", lambda *a, **k: ["en-029+m2", "en-gb-scotland+f2"])
+    monkeypatch.setattr(sp, "NOISE_COPIES", 1)
+    r = sp.rejection(tmp_path, tmp_path)
+    blocks = {(row["grammar"], row["model"], row["noise"]) for row in r.rows}
+    assert blocks == {(g, m, n) for m in ("pocketsphinx", *sp.MODEL_KINDS)
+                      for g, n in (("sample", "clean"), ("sample", "white 10 dB"), ("command", "clean"))}
+    for kind in sp.MODEL_KINDS:
+        assert f"{kind}: OOG rejected % (clean)" in r.summary
+        assert f"command grammar: {kind}: OOG rejected % (clean)" in r.summary
+    where = tmp_path / "enrolled"
+    for v in sp.VOICES:
+        assert ad.load_adapted(where / f"{v}-10dB-from-si").base == str((where / "speaker-independent-10dB").resolve())
+        assert ad.load_adapted(where / f"{v}-from-si").base == str((where / "speaker-independent").resolve())
+    assert any(n.startswith("adapted from speaker-independent: ") for n in r.notes)
