@@ -30,6 +30,13 @@ them alone; the tool also prints what the clean margin did there.
 
     .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --noise-db 10 --max-false 0.02 [--reuse]
 
+With --base (and --noisy-base for --noise-db) each voice's models are adapted from those models instead of
+pocketsphinx's: the speaker-independent ones, as the experiments' 'adapted from speaker-independent' rows
+(the adapted models' margins serve them).
+
+    .venv/bin/python tools/calibrate_rejection.py --adapted /tmp/enrolled --base DIR/speaker-independent \
+        --noisy-base DIR/speaker-independent-10dB --noise-db 10 --max-false 0.02 [--reuse]
+
 The adapted margins are chosen with --max-false 0.02: their out-of-grammar rejection is 100 % on the sample
 grammar's dev at 4 % and at 2 %, and at 4 % (three of 80 dev commands) the held-out ones went over 5 %.
 
@@ -105,6 +112,11 @@ def main() -> int:
     ap.add_argument("--adapted", metavar="DIR",
                     help="recognise with each voice's speaker-adapted model (enrollment prompts, clean; made in DIR) "
                          "and choose ADAPTED_MARGIN_WEIGHTS and ADAPTED_MARGIN_OFFSET")
+    ap.add_argument("--base", metavar="MODEL",
+                    help="with --adapted: adapt this model to each voice instead of pocketsphinx's (the clean "
+                         "speaker-independent model: the experiments' 'adapted from speaker-independent' rows)")
+    ap.add_argument("--noisy-base", metavar="MODEL",
+                    help="with --adapted, --base and --noise-db: the base of the models adapted for noise")
     ap.add_argument("--reuse", action="store_true",
                     help="with --adapted: take the adaptations already in DIR (as the experiments leave them in "
                          "OUT/enrolled: VOICE, VOICE-10dB) instead of making them again")
@@ -140,19 +152,23 @@ def main() -> int:
         from knowbot.experiments.speech import made_as_enrolled
         from knowbot.language.adapt import MANIFEST
 
-        def model(voice: str, d: Path, noise_db: float | None = None) -> Path:
+        if (args.noisy_base is not None) != (args.base is not None and args.noise_db is not None):
+            ap.error("--noisy-base goes with --base and --noise-db, and they with it")
+
+        def model(voice: str, d: Path, noise_db: float | None = None, base: str | None = None) -> Path:
             if args.reuse and (d / MANIFEST).is_file():  # only one made as the experiments make it
-                if made_as_enrolled(d, voice, noise_db=noise_db):
+                if made_as_enrolled(d, voice, noise_db=noise_db, base=base):
                     return d
                 print(f"{d}: adapted otherwise than the experiments adapt now: made again")
-            return enrolled_model(voice, d, noise_db=noise_db)
+            return enrolled_model(voice, d, noise_db=noise_db, base=base)
 
-        models = {v: model(v, Path(args.adapted) / v) for v in VOICES}
+        tag = "" if args.base is None else "-from-si"
+        models = {v: model(v, Path(args.adapted) / f"{v}{tag}", base=args.base) for v in VOICES}
         if args.noise_db is not None:
-            noisy_models = {v: model(v, Path(args.adapted) / f"{v}-{args.noise_db:g}dB", noise_db=args.noise_db)
-                            for v in VOICES}
-    elif args.reuse:
-        ap.error("--reuse goes with --adapted")
+            noisy_models = {v: model(v, Path(args.adapted) / f"{v}-{args.noise_db:g}dB{tag}", noise_db=args.noise_db,
+                                     base=args.noisy_base) for v in VOICES}
+    elif args.reuse or args.base or args.noisy_base:
+        ap.error("--reuse, --base and --noisy-base go with --adapted")
     if args.model and args.adapted:
         ap.error("--model or --adapted, not both")
     if args.noisy_model and not args.model:

@@ -16,6 +16,14 @@ from it; with ``--snr clean`` the test commands and the enrollment are clean (``
     .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 2 --set accent=null   # no accent
     .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 2 --set 'accent="voice"'   # each voice's own
 
+With ``--base MODEL`` each voice's model is adapted from MODEL instead of pocketsphinx's (the
+speaker-independent model, clean or for noise: the experiments' "adapted from speaker-independent" rows);
+``--dev all`` speaks every command but table-3.5's (offsets 1-4 and 6-9 of every 10: 209 commands, four
+times the default set), for differences the small set cannot show:
+
+    .venv/bin/python tools/noise_enrollment_dev.py --copies 6 --passes 2 --dev all [--base DIR/speaker-independent-10dB]
+    .venv/bin/python tools/noise_enrollment_dev.py --snr clean --dev all [--base DIR/speaker-independent]
+
 Models are kept in ``--models`` (default /tmp/knowbot-noise-enrollment) and made again with ``--rebuild``.
 """
 from __future__ import annotations
