@@ -176,7 +176,7 @@ def test_table_3_5_speech_lists_what_it_misheard(tmp_path):
     if not espeak_available():
         pytest.skip("espeak-ng is not installed (apt-get install espeak-ng)")
     r = table_3_5(tmp_path, tmp_path, limit=30, speech_every=10, adapted=False,
-                  speaker_independent=False)  # 3 commands, 4 conditions
+                  speaker_independent=False, adapted_from_si=False)  # 3 commands, 4 conditions
     speech = {row["input"]: row["WER"] for row in r.rows if row["input"].startswith("speech")}
     assert len(speech) == 4
     path = tmp_path / "table-3.5-misheard.json"
