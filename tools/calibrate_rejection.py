@@ -154,6 +154,14 @@ def main() -> int:
 
         if (args.noisy_base is not None) != (args.base is not None and args.noise_db is not None):
             ap.error("--noisy-base goes with --base and --noise-db, and they with it")
+        from knowbot.errors import KnowbotError
+        from knowbot.language.adapt import check_base
+
+        for b in (args.base, args.noisy_base):
+            try:
+                check_base(b)
+            except KnowbotError as e:
+                ap.error(str(e))
 
         def model(voice: str, d: Path, noise_db: float | None = None, base: str | None = None) -> Path:
             if args.reuse and (d / MANIFEST).is_file():  # only one made as the experiments make it

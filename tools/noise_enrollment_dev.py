@@ -33,8 +33,10 @@ import json
 import time
 from pathlib import Path
 
+from knowbot.errors import KnowbotError
 from knowbot.experiments.language import corpus_lexicon, load_corpus
 from knowbot.experiments.speech import _utterance_audio, add_noise, enrolled_model, made_as_enrolled, wer
+from knowbot.language.adapt import check_base
 from knowbot.language.grammar import active_grammars
 from knowbot.language.jsgf import to_jsgf
 from knowbot.language.parse import tokenize
@@ -75,6 +77,10 @@ def main() -> int:
         snr = None if args.snr == "clean" else float(args.snr)
     except ValueError:
         ap.error(f"--snr takes a number of dB or clean, not {args.snr!r}")
+    try:
+        check_base(args.base)
+    except KnowbotError as e:
+        ap.error(str(e))
     runs = [(n, p) for n in (args.copies if snr is not None else [0]) for p in args.passes]
     print(f"{len(dev)} dev commands, " + ("clean" if snr is None else f"white noise at {snr:g} dB SNR")
           + "; WER, exact sentences, rejected")

@@ -200,7 +200,7 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
     misheard: list[dict[str, str]] = []
     if speech:
         try:
-            from knowbot.experiments.speech import speech_run, wer  # the speech half (issue #5)
+            from knowbot.experiments.speech import EXPERIMENT_NOISE_DB, speech_run, wer  # the speech half (issue #5)
         except ImportError:
             speech_run = None
             notes.append("speech: knowbot.experiments.speech is not available in this build")
@@ -221,8 +221,8 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                          f"command's context restricted to the corpus's names ({len(small.entries)} names), "
                          "with the voice as the speaker's accent (Recognizer(accent=voice): the grammar words also "
                          "take espeak-ng's pronunciations in that voice, where they differ from the dictionary's)")
-            conditions = [(voice, noise, None, "") for voice, noise in (("en-us", None), ("en-gb", None),
-                                                                        ("en-us", 10), ("en-gb", 10))]
+            noises = (None, EXPERIMENT_NOISE_DB)
+            conditions = [(voice, noise, None, "") for noise in noises for voice in ("en-us", "en-gb")]
             from knowbot.language.adapt import tools_missing
 
             missing = tools_missing()
@@ -238,7 +238,7 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
 
                 models, si_voices = experiment_models(where, kinds)
                 conditions += [(voice, noise, models[kind][(voice, noise)], kind) for kind in kinds
-                               for noise in (None, 10) for voice in ("en-us", "en-gb")]
+                               for noise in noises for voice in ("en-us", "en-gb")]
                 enrollment = ("the 150 enrollment prompts of knowbot/language/data/enrollment.txt (none a corpus "
                               "command), read clean for the clean rows; for the noisy rows each reading also heard "
                               f"with {NOISE_COPIES} draws of noise at 10 dB SNR (other seeds than the tests'), "
@@ -271,13 +271,13 @@ def table_3_5(data: Path, out: Path | None, *, speech: bool = True, limit: int |
                             continue
                         rec.activate(ctx)
                         res = speech_run([spoken[i]["text"] for i in idx], "", voices=(voice,), noise_db=(noise,),
-                                         recognizer=rec, progress=f"table-3.5 speech {voice} {noise or 'clean'} "
+                                         recognizer=rec, progress=f"table-3.5 speech {voice} {'clean' if noise is None else f'{noise:g} dB'} "
                                                                   f"{kind + ' ' if kind else ''}{ctx}")
                         hyp_of.update({i: r[3] for i, r in zip(idx, res)})
                     hyps = [hyp_of[i] for i in range(len(spoken))]
                     items = [(c, parse_text(h, c["context"])) for c, h in zip(spoken, hyps)]
                     s = recognition_scores(items)
-                    label = f"speech {voice}" + (f" {noise} dB SNR" if noise else " clean") \
+                    label = f"speech {voice}" + (f" {noise:g} dB SNR" if noise is not None else " clean") \
                         + (f", {kind}" if kind else "")
                     misheard += [{"input": label, "context": c["context"], "said": " ".join(tokenize(c["text"])),
                                   "heard": h} for c, h in zip(spoken, hyps) if h != " ".join(tokenize(c["text"]))]

@@ -238,10 +238,11 @@ def enrolled_model(voice: str, out_dir: str | Path, *, noise_db: float | None = 
     the model to adapt (pocketsphinx's by default; a :func:`speaker_independent_model` gives a model
     adapted to the voice from one adapted to synthetic speech). Returns the directory, for
     ``Recognizer(model=...)``."""
-    from knowbot.language.adapt import adapt
+    from knowbot.language.adapt import adapt, check_base
 
     if passes is None:
         passes = NOISE_PASSES if noise_db is not None else 1
+    check_base(base)  # before the prompts are spoken
     adapt(list(enrollment_recordings(voice, prompts, noise_db, copies=copies)), out_dir, voice=voice,
           overwrite=True, passes=passes, noise_db=noise_db, accent=voice, base=base, progress=progress)
     return Path(out_dir)
@@ -326,17 +327,23 @@ adapted on its enrollment), the speaker-independent one (other synthetic speaker
 adapted from the speaker-independent one (its enrollment on top of the many speakers)."""
 
 
-def _made_as(model_dir: Path, **want: Any) -> bool:
-    """Whether ``model_dir`` holds an adaptation whose manifest has the ``want`` fields."""
+def _made_as(model_dir: Path, base: Path | None = None, *, accent_aligned: bool = False, **want: Any) -> bool:
+    """Whether ``model_dir`` holds a MAP adaptation whose manifest has the ``want`` fields, with
+    ``accent_aligned`` aligned on its accent's pronunciations (``accent_words``: every adaptation since
+    that alignment came), and, with ``base``, made from that model as it is now (after its means were
+    last written: a base made again since makes it stale, whatever made the base again)."""
     from knowbot.language.adapt import MANIFEST, load_adapted
 
     if not (model_dir / MANIFEST).is_file():
         return False
     try:
         m = load_adapted(model_dir)
-    except KnowbotError:
+        if base is not None and (model_dir / MANIFEST).stat().st_mtime_ns <= (base / "means").stat().st_mtime_ns:
+            return False
+    except (KnowbotError, OSError):
         return False
-    return all(getattr(m, k) == v for k, v in want.items())
+    want = {"method": "map", "base": "default" if base is None else str(base.resolve()), **want}
+    return all(getattr(m, k) == v for k, v in want.items()) and not (accent_aligned and m.accent_words is None)
 
 
 def experiment_models(where: str | Path, kinds: Sequence[str] = MODEL_KINDS, *,
@@ -372,15 +379,11 @@ def experiment_models(where: str | Path, kinds: Sequence[str] = MODEL_KINDS, *,
                 "denoised": noise is not None, "denoise_floor": ADAPTED_GAIN_FLOOR if noise is not None else None,
                 "utterances": utterances, **more}
 
-    made: set[Path] = set()
-
     def enrolled(voice: str, noise: float | None, d: Path, base: Path | None) -> Path:
         copies = NOISE_COPIES if noise is not None else 0
-        base_name = "default" if base is None else str(base.resolve())
-        if reuse and base not in made and _made_as(d, **expected(noise, n_prompts * (1 + copies), accent=voice,
-                                                                 accents=(), base=base_name)):
+        if reuse and _made_as(d, base, accent_aligned=True,
+                              **expected(noise, n_prompts * (1 + copies), accent=voice, accents=())):
             return d
-        made.add(d)
         what = f"enrollment {voice}" + ("" if base is None else " on the speaker-independent model") \
             + ("" if noise is None else f", clean + {NOISE_COPIES} x {noise:g} dB")
         return enrolled_model(voice, d, noise_db=noise, copies=NOISE_COPIES, base=base, progress=what)
@@ -398,8 +401,7 @@ def experiment_models(where: str | Path, kinds: Sequence[str] = MODEL_KINDS, *,
             d = where / f"speaker-independent{tag[n]}"
             copies = SI_NOISE_COPIES if n is not None else 0
             if not (reuse and _made_as(d, **expected(n, len(si_voices) * n_prompts * (1 + copies), accent=None,
-                                                     accents=accents, base="default"))):
-                made.add(d)
+                                                     accents=accents))):
                 speaker_independent_model(d, voices=si_voices, noise_db=n, copies=SI_NOISE_COPIES, progress=title + (
                     "" if n is None else f", clean + {SI_NOISE_COPIES} x {n:g} dB"))
             si[n] = d
@@ -414,21 +416,16 @@ def experiment_models(where: str | Path, kinds: Sequence[str] = MODEL_KINDS, *,
 def made_as_enrolled(model_dir: str | Path, voice: str, *, noise_db: float | None = None,
                      passes: int | None = None, base: str | Path | None = None) -> bool:
     """Whether ``model_dir`` holds a model :func:`enrolled_model` would make now for ``voice`` (its
-    accent, aligned with it, denoised when noisy, its passes, from ``base``): the dev tools reuse only
-    such cached models."""
-    from knowbot.language.adapt import MANIFEST, load_adapted
-
-    if not (Path(model_dir) / MANIFEST).is_file():
-        return False
-    if passes is None:
-        passes = NOISE_PASSES if noise_db is not None else 1
+    accent, aligned with it, denoised when noisy, its passes, from ``base`` as it is now): the dev
+    tools reuse only such cached models (the number of noisy copies is theirs to say, in the name)."""
     from knowbot.language.denoise import ADAPTED_GAIN_FLOOR
 
-    m = load_adapted(model_dir)
+    if passes is None:
+        passes = NOISE_PASSES if noise_db is not None else 1
     noisy = noise_db is not None
-    return (m.accent, m.noise_db, m.passes, m.denoised, m.denoise_floor) == \
-        (voice, noise_db, passes, noisy, ADAPTED_GAIN_FLOOR if noisy else None) and m.accent_words is not None \
-        and not m.accents and m.base == ("default" if base is None else str(Path(base).resolve()))
+    return _made_as(Path(model_dir), None if base is None else Path(base), accent_aligned=True, accent=voice,
+                    noise_db=noise_db, passes=passes, denoised=noisy,
+                    denoise_floor=ADAPTED_GAIN_FLOOR if noisy else None, accents=())
 
 
 # ---------------------------------------------------------------------------------------------------
@@ -525,14 +522,14 @@ def _block(cases: list[_Case], grammar: str, model: str, rows: list[dict[str, An
                 cs = [c for c in cases if c.group == g and c.voice == v and c.noise_db == snr]
                 if not cs:
                     continue
-                row = {"grammar": grammar, "model": model, "noise": "clean" if snr is None else f"white {snr} dB",
+                row = {"grammar": grammar, "model": model, "noise": "clean" if snr is None else f"white {snr:g} dB",
                        "set": g, "voice": v, "utterances": len(cs),
                        "rejected %": _pct(sum(c.recognition.rejected for c in cs), len(cs))}
                 if g == "in grammar":
                     row["correct %"] = _pct(sum(c.recognition.text == c.text and not c.recognition.rejected
                                                 for c in cs), len(cs))
                 rows.append(row)
-        tag = "clean" if snr is None else f"{snr} dB"
+        tag = "clean" if snr is None else f"{snr:g} dB"
         cs = [c for c in cases if c.noise_db == snr]
         ig = [c for c in cs if c.group == "in grammar"]
         og = [c for c in cs if c.group != "in grammar"]
@@ -588,7 +585,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
              "each voice is recognised with its accent (Recognizer(accent=voice): the grammar words also take "
              "espeak-ng's pronunciations in that voice)"]
     models: list[tuple[str, dict[tuple[str, float | None], dict[str, Any]]]] = [
-        ("pocketsphinx", {(v, n): {"accent": v} for v in VOICES for n in (None, 10)})]
+        ("pocketsphinx", {(v, n): {"accent": v} for v in VOICES for n in (None, EXPERIMENT_NOISE_DB)})]
     missing = tools_missing()
     tmp = tempfile.TemporaryDirectory(prefix="knowbot-enrolled-")
     where = Path(out) / "enrolled" if out is not None else Path(tmp.name)
@@ -628,7 +625,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
             weights = ADAPTED_MARGIN_WEIGHTS if model != "pocketsphinx" else None
             noisy_weights = {"pocketsphinx": None, "speaker-independent": SI_NOISY_MARGIN_WEIGHTS}.get(
                 model, ADAPTED_NOISY_MARGIN_WEIGHTS)
-            for grammar, g_jsgf, sents, noises in (("sample", jsgf, sentences, (None, 10)),
+            for grammar, g_jsgf, sents, noises in (("sample", jsgf, sentences, (None, EXPERIMENT_NOISE_DB)),
                                                    ("command", big, big_sentences, (None,))):
                 cases: list[_Case] = []
                 for v in VOICES:
@@ -637,7 +634,7 @@ def rejection(data: Path, out: Path | None, *, adapted: bool = True,
                         t0 = time.process_time()
                         cs, dropped = run_cases(rec, sents, "test", (v,), (snr,),
                                                 progress=f"rejection, {grammar} grammar, {model}, {v}, "
-                                                         f"{'clean' if snr is None else f'{snr} dB'}")
+                                                         f"{'clean' if snr is None else f'{snr:g} dB'}")
                         t_cpu[grammar] += time.process_time() - t0
                         t_audio[grammar] += sum(c.recognition.seconds for c in cs)
                         cases += cs

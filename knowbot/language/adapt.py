@@ -175,6 +175,18 @@ def feat_params(model: str | os.PathLike) -> dict[str, str]:
     return {toks[i]: toks[i + 1] for i in range(0, len(toks) - 1, 2) if toks[i].startswith("-")}
 
 
+def check_base(base: str | os.PathLike | None) -> Path:
+    """The model directory :func:`adapt` would adapt for ``base`` (None: pocketsphinx's), checked.
+    \raises KnowbotError naming the directory when it is not a model, or is an MLLR adaptation (a
+    transform of another model, with no model of its own)."""
+    base_dir = Path(base) if base is not None else default_model()
+    if (base_dir / "mllr_matrix").is_file() and not (base_dir / "means").is_file():
+        raise KnowbotError("an MLLR adaptation (a transform of another model, no model of its own) cannot be "
+                           "adapted further: adapt its base model, or a MAP adaptation", path=str(base_dir))
+    _check_model(base_dir)
+    return base_dir
+
+
 def _check_model(model: Path) -> None:
     if not model.is_dir():
         raise KnowbotError("not an acoustic model directory", path=str(model))
@@ -451,11 +463,7 @@ def adapt(recordings: Iterable[tuple[Any, str]], out: str | os.PathLike, *, meth
         raise KnowbotError(f"denoise must be True, False or None, not {denoise!r}", field="denoise")
     if accent is not None:
         _check_accent(accent, "accent")
-    base_dir = Path(base) if base is not None else default_model()
-    if (base_dir / "mllr_matrix").is_file() and not (base_dir / "means").is_file():
-        raise KnowbotError("an MLLR adaptation (a transform of another model, no model of its own) cannot be "
-                           "adapted further: adapt its base model, or a MAP adaptation", path=str(base_dir))
-    _check_model(base_dir)
+    base_dir = check_base(base)
     out_dir = Path(out)
     if out_dir.exists() and out_dir.resolve() == base_dir.resolve():
         raise KnowbotError("is the base model too: write the adaptation to another directory", path=str(out_dir))

@@ -220,14 +220,23 @@ def test_table_3_5_speaker_independent_rows(tmp_path, monkeypatch):
     assert any("en-029+m2, en-gb-scotland+f2" in n and "never en-us or en-gb" in n for n in r.notes)
     assert any(n.startswith("adapted from speaker-independent: ") for n in r.notes)
 
-    created = {p.name: ad.load_adapted(p).created for p in where.iterdir()}
+    def stamps() -> dict[str, int]:
+        return {p.name: (p / ad.MANIFEST).stat().st_mtime_ns for p in where.iterdir()}
+
     import shutil
 
-    shutil.rmtree(where / "speaker-independent")  # made again, and so are the models adapted from it
+    before = stamps()
+    shutil.rmtree(where / "speaker-independent")
+    # made again by itself (as by `knowbot adapt --speaker-independent`): what was adapted from it is stale
+    sp.experiment_models(where, ["speaker-independent"])
+    after = stamps()
+    assert {k for k in after if after[k] != before[k]} == {"speaker-independent"}
     r2 = table_3_5(tmp_path, tmp_path, limit=20, speech_every=10, adapted=False)
-    again = {p.name for p in where.iterdir() if ad.load_adapted(p).created != created[p.name]}
-    assert again == {"speaker-independent", "en-us-from-si", "en-gb-from-si"}
+    again = stamps()
+    assert {k for k in again if again[k] != after[k]} == {"en-us-from-si", "en-gb-from-si"}
     assert [row["input"] for row in r2.rows] == [row["input"] for row in r.rows]
+    r3 = table_3_5(tmp_path, tmp_path, limit=20, speech_every=10, adapted=False)  # nothing to make again
+    assert stamps() == again and r3.rows == r2.rows
 
 
 def test_generalises_to_blind_commands(p):

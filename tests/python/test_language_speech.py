@@ -632,3 +632,10 @@ def test_rejection_experiment_has_a_block_for_every_model(tmp_path, monkeypatch)
         assert ad.load_adapted(where / f"{v}-10dB-from-si").base == str((where / "speaker-independent-10dB").resolve())
         assert ad.load_adapted(where / f"{v}-from-si").base == str((where / "speaker-independent").resolve())
     assert any(n.startswith("adapted from speaker-independent: ") for n in r.notes)
+    # one speaker's enrollment on a model of many: the adapted models' margins, as the experiment judged it
+    from knowbot.language import speech
+
+    for d, offset in ((f"{sp.VOICES[0]}-from-si", speech.ADAPTED_MARGIN_OFFSET),
+                      (f"{sp.VOICES[0]}-10dB-from-si", speech.ADAPTED_NOISY_MARGIN_OFFSET),
+                      ("speaker-independent-10dB", speech.SI_NOISY_MARGIN_OFFSET)):
+        assert speech.Recognizer(model=where / d).margin_offset == offset, d
